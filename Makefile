@@ -1,0 +1,44 @@
+# mp3_stability: every target works from a fresh clone (see README.md).
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := $(CURDIR)/.venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.requirements.stamp
+# The venv is an ament prefix too (the ROS wheels install their share/ there).
+ROS_ENV := export AMENT_PREFIX_PATH="$(VENV)$${AMENT_PREFIX_PATH:+:$$AMENT_PREFIX_PATH}"; \
+	export PATH="$(VENV)/bin:$$PATH"
+OUT ?= results
+
+.PHONY: venv build test study bench clean
+
+venv: $(STAMP)
+
+# Rebuilt only when requirements.txt changes, so a second `make venv` is near-instant.
+$(STAMP): requirements.txt
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	@touch $(VENV)/COLCON_IGNORE
+	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	@touch $(STAMP)
+
+build: venv
+	@$(ROS_ENV); cd $(CURDIR) && colcon --log-base log build --symlink-install \
+		--paths . --build-base build --install-base install --event-handlers console_cohesion- \
+		> /dev/null || { echo 'colcon build failed, see log/latest_build'; exit 1; }
+	@echo "built: install/mp3_stability (source install/setup.bash)"
+
+test: build
+	@$(ROS_ENV); source install/setup.bash && $(PY) -m pytest
+
+study: build
+	@$(PY) -c 'import mp3_analysis.study' 2> /dev/null || { echo 'make study: the study' \
+		'(issue "Steady states, linearization and modal analysis") is not implemented yet'; \
+		exit 1; }
+	@$(ROS_ENV); source install/setup.bash && $(PY) -m mp3_analysis study --out $(OUT)
+
+bench: build
+	@$(ROS_ENV); source install/setup.bash && $(PY) -m bench
+
+clean:
+	rm -rf build install log results .pytest_cache .ruff_cache
+	find . -name __pycache__ -type d -prune -not -path './.venv/*' -exec rm -rf {} +
+	rm -rf $(VENV)

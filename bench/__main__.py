@@ -1,0 +1,27 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""`python -m bench [NAME ...]`: run the benchmarks (all by default) and print medians."""
+
+import argparse
+import importlib
+import sys
+
+# Benchmark modules, each with ``run(args)``. Listed as they are written.
+BENCHMARKS = ['bench.bench_codegen']
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog='python -m bench', description=__doc__)
+    parser.add_argument('names', nargs='*', help='benchmark modules (default: all)')
+    parser.add_argument('--repeat', type=int, default=7, help='runs per median (default 7)')
+    args = parser.parse_args(argv)
+    names = args.names or BENCHMARKS
+    for name in names:
+        mod = importlib.import_module(name if name.startswith('bench.') else f'bench.{name}')
+        print(f'## {mod.__name__}: {(mod.__doc__ or "").strip().splitlines()[0]}', flush=True)
+        mod.run(args)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,45 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""ament_python set-up of the mp3_stability ROS 2 package."""
+
+from glob import glob
+import os
+
+from setuptools import find_packages, setup
+
+PACKAGE = 'mp3_stability'
+
+
+def _data_tree(folder):
+    """Map every file under ``folder`` to share/<pkg>/<its sub-folder>, keeping the layout."""
+    out = {}
+    for path in glob(os.path.join(folder, '**', '*'), recursive=True):
+        if os.path.isfile(path):
+            out.setdefault(os.path.join('share', PACKAGE, os.path.dirname(path)), []).append(path)
+    return sorted(out.items())
+
+
+# Executables found by `ros2 run mp3_stability EXE`: console scripts land in lib/<pkg>
+# through setup.cfg. The node executables are added here as their modules arrive.
+CONSOLE_SCRIPTS = [
+    'mp3-stability = mp3_analysis.cli:main',
+]
+
+setup(
+    name=PACKAGE,
+    version='0.1.0',
+    packages=find_packages(include=['mp3_sim*', 'mp3_driver*', 'mp3_analysis*']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),
+        ('share/' + PACKAGE, ['package.xml']),
+    ] + _data_tree('config'),
+    include_package_data=True,
+    install_requires=['setuptools'],
+    zip_safe=False,
+    maintainer='mp3_stability maintainers',
+    maintainer_email='maintainers@mp3-stability.invalid',
+    description='Tilting three-wheeler simulation and stability analysis (ROS 2 Jazzy).',
+    license='Apache-2.0',
+    tests_require=['pytest'],
+    entry_points={'console_scripts': CONSOLE_SCRIPTS},
+)
