@@ -40,6 +40,5 @@ setup(
     maintainer_email='maintainers@mp3-stability.invalid',
     description='Tilting three-wheeler simulation and stability analysis (ROS 2 Jazzy).',
     license='Apache-2.0',
-    tests_require=['pytest'],
     entry_points={'console_scripts': CONSOLE_SCRIPTS},
 )
