@@ -1,0 +1,452 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""MCAP logging of ROS 2 data and analysis results (DESIGN.md §7).
+
+The files follow the MCAP ``ros2`` profile, so that the ``mcap``/``mcap_ros2`` readers, rosbag2
+(Jazzy's default storage is mcap) and Foxglove open them:
+
+- ROS messages: schema encoding ``ros2msg`` (the type's ``.msg`` text followed by every nested
+  definition, each after a line of ``=`` and ``MSG: pkg/Type``), message encoding ``cdr``;
+  channel metadata carries rosbag2's ``offered_qos_profiles`` and ``topic_type_hash``.
+- Analysis results: message encoding ``json``, schema encoding ``jsonschema``.
+- Attachments (node parameters as YAML, a vehicle file, ...) and metadata records.
+
+Chunks are ZSTD-compressed and about 64 KiB (uncompressed). Every finished chunk goes to the
+operating system with one unbuffered ``write``, so a process killed with SIGKILL loses at most
+the chunk it was filling; ``mcap_recover`` rebuilds the index of such a file.
+
+Times are nanoseconds (int). This module imports no rclpy at module level:
+``write_ros`` serializes with ``rclpy.serialization`` lazily, and ``write_ros_raw`` takes
+already-serialized CDR bytes (raw subscriptions, replay, recovery).
+"""
+
+import datetime
+import functools
+import importlib
+import json
+import math
+import os
+import re
+
+from mcap.writer import CompressionType, Writer
+
+from mp3_sim.errors import InputError
+
+PROFILE = 'ros2'
+LIBRARY = 'mp3_stability mcap_log'
+CHUNK_SIZE = 64 * 1024
+SEPARATOR = '=' * 80
+
+# rosbag2 stores the publisher QoS as YAML in channel metadata; without it `ros2 bag play`
+# falls back to its defaults with a warning. This is the ROS default profile (reliable,
+# volatile, keep last), written the way rosbag2 (Jazzy) writes it.
+DEFAULT_QOS_YAML = (
+    '- history: 1\n  depth: 10\n  reliability: 1\n  durability: 2\n'
+    '  deadline:\n    sec: 9223372036\n    nsec: 854775807\n'
+    '  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n'
+    '  liveliness: 1\n'
+    '  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n'
+    '  avoid_ros_namespace_conventions: false\n'
+)
+
+_BUILTIN_TYPES = frozenset((
+    'bool', 'byte', 'char', 'float32', 'float64', 'int8', 'uint8', 'int16', 'uint16', 'int32',
+    'uint32', 'int64', 'uint64', 'string', 'wstring', 'time', 'duration'))
+_TYPE_RE = re.compile(r'^([A-Za-z][A-Za-z0-9_]*(?:/[A-Za-z][A-Za-z0-9_]*){0,2})')
+
+
+def ros_type_name(msg_or_class):
+    """Return the ROS type name ``pkg/msg/Type`` of a generated message instance or class."""
+    cls = msg_or_class if isinstance(msg_or_class, type) else type(msg_or_class)
+    parts = cls.__module__.split('.')
+    if len(parts) < 2 or parts[1] not in ('msg', 'srv', 'action'):
+        raise TypeError(f'{cls.__module__}.{cls.__name__} is not a generated ROS message type')
+    return f'{parts[0]}/{parts[1]}/{cls.__name__}'
+
+
+def _split_type(type_name):
+    """Split ``pkg/msg/Type`` or ``pkg/Type`` into (pkg, Type)."""
+    parts = type_name.split('/')
+    if len(parts) == 3 and parts[1] == 'msg':
+        return parts[0], parts[2]
+    if len(parts) == 2:
+        return parts[0], parts[1]
+    raise InputError(f'not a ROS message type name: {type_name!r} (expected pkg/msg/Type)')
+
+
+def message_class(type_name):
+    """Import and return the Python class of ``pkg/msg/Type`` (as rosidl_runtime_py does)."""
+    pkg, name = _split_type(type_name)
+    try:
+        return getattr(importlib.import_module(f'{pkg}.msg'), name)
+    except (ImportError, AttributeError) as exc:
+        raise InputError(f'message type {pkg}/msg/{name} is not installed ({exc})') from None
+
+
+def _share_dirs():
+    """Yield the share/ directories of the ament prefixes, then of the running venv."""
+    seen = []
+    for prefix in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep):
+        if prefix:
+            seen.append(os.path.join(prefix, 'share'))
+    import sys
+    seen.append(os.path.join(sys.prefix, 'share'))
+    return [d for i, d in enumerate(seen) if d not in seen[:i]]
+
+
+@functools.lru_cache(maxsize=None)
+def _msg_file_text(pkg, name):
+    for share in _share_dirs():
+        path = os.path.join(share, pkg, 'msg', name + '.msg')
+        if os.path.isfile(path):
+            with open(path, encoding='utf-8') as fh:
+                return fh.read()
+    raise InputError(f'no definition file {pkg}/msg/{name}.msg in any ament prefix '
+                     '(is AMENT_PREFIX_PATH set?)')
+
+
+def _dependencies(pkg, text):
+    """Yield the (pkg, Type) of every complex field type in a ``.msg`` text, in order."""
+    for raw in text.splitlines():
+        line = raw.split('#', 1)[0].strip()
+        if not line:
+            continue
+        match = _TYPE_RE.match(line)
+        if not match:
+            continue
+        token = match.group(1)
+        # Constants ("int32 FOO=1") are always of builtin types, so they are skipped too.
+        if token in _BUILTIN_TYPES:
+            continue
+        if '/' in token:
+            dpkg, dname = _split_type(token)
+        elif token == 'Header':
+            dpkg, dname = 'std_msgs', 'Header'
+        else:
+            dpkg, dname = pkg, token
+        yield dpkg, dname
+
+
+@functools.lru_cache(maxsize=None)
+def message_definition(type_name):
+    """Return the full ``ros2msg`` definition of ``pkg/msg/Type``, dependencies included.
+
+    The text is the type's own ``.msg`` file, followed by each nested type (depth first, each
+    once) after a line of 80 ``=`` and ``MSG: pkg/Type``, the convention of rosbag2, mcap_ros2
+    and Foxglove.
+    """
+    pkg, name = _split_type(type_name)
+    root = _msg_file_text(pkg, name)
+    order, seen = [], {(pkg, name)}
+
+    def visit(p, text):
+        for dep in _dependencies(p, text):
+            if dep not in seen:
+                seen.add(dep)
+                dep_text = _msg_file_text(*dep)
+                order.append((dep, dep_text))
+                visit(dep[0], dep_text)
+
+    visit(pkg, root)
+    parts = [root.rstrip('\n')]
+    for (dpkg, dname), text in order:
+        parts.append(f'{SEPARATOR}\nMSG: {dpkg}/{dname}\n{text.rstrip(chr(10))}')
+    return '\n'.join(parts) + '\n'
+
+
+@functools.lru_cache(maxsize=None)
+def type_hash(type_name):
+    """Return the RIHS01 type hash of ``pkg/msg/Type`` from its installed ``.json``, or ''."""
+    pkg, name = _split_type(type_name)
+    for share in _share_dirs():
+        path = os.path.join(share, pkg, 'msg', name + '.json')
+        if os.path.isfile(path):
+            try:
+                with open(path, encoding='utf-8') as fh:
+                    hashes = json.load(fh).get('type_hashes', [])
+            except (OSError, ValueError):
+                return ''
+            for entry in hashes:
+                if entry.get('type_name') == f'{pkg}/msg/{name}':
+                    return entry.get('hash_string', '')
+    return ''
+
+
+def _json_default(obj):
+    """Convert NumPy scalars and arrays (and other sequences) for ``json.dumps``."""
+    if hasattr(obj, 'tolist'):
+        return obj.tolist()
+    if isinstance(obj, (set, tuple)):
+        return list(obj)
+    raise TypeError(f'{type(obj).__name__} is not JSON serializable')
+
+
+def _finite(obj):
+    """Replace NaN and inf by None: JSON has no such numbers and Foxglove rejects them."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {str(k): _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    if hasattr(obj, 'tolist'):
+        return _finite(obj.tolist())
+    return obj
+
+
+class _UnbufferedFile:
+    """A file whose every ``write`` reaches the operating system at once.
+
+    mcap's Writer wraps raw files in a BufferedWriter, which would keep up to 8 KiB of a finished
+    chunk in the process; this object is not a RawIOBase, so it is used as it is.
+    """
+
+    def __init__(self, path):
+        self._fh = open(path, 'wb', buffering=0)
+        self._pos = 0
+
+    def write(self, data):
+        view = memoryview(data)
+        while view:
+            n = self._fh.write(view)
+            view = view[n:]
+        self._pos += len(data)
+        return len(data)
+
+    def tell(self):
+        return self._pos
+
+    def flush(self):
+        pass
+
+    def close(self):
+        self._fh.close()
+
+
+def _check_time(log_time_ns):
+    if isinstance(log_time_ns, bool) or not isinstance(log_time_ns, int) or log_time_ns < 0:
+        raise ValueError(f'log_time_ns must be a non-negative int (ns), got {log_time_ns!r}')
+    return log_time_ns
+
+
+class McapLogger:
+    """Write ROS 2 messages (CDR), JSON results and attachments to one MCAP file.
+
+    ``McapLogger(path)`` creates (or truncates) ``path``. Use it as a context manager or call
+    ``close()``, which writes the summary and index; a file left without them (a killed
+    process) is repaired by ``mp3-stability mcap-recover``.
+    """
+
+    def __init__(self, path, chunk_size=CHUNK_SIZE, compression='zstd', library=LIBRARY):
+        """Open ``path``; ``chunk_size`` in bytes (uncompressed), ``compression`` zstd|lz4|none."""
+        comp = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4,
+                'none': CompressionType.NONE}.get(compression)
+        if comp is None:
+            raise InputError(f'compression {compression!r}: expected zstd, lz4 or none')
+        self.path = str(path)
+        self._file = _UnbufferedFile(self.path)
+        self._writer = Writer(self._file, chunk_size=int(chunk_size), compression=comp)
+        self._writer.start(profile=PROFILE, library=library)
+        self._schemas = {}      # (name, encoding, data) -> schema id
+        self._channels = {}     # topic -> (channel id, type name, message encoding)
+        self._sequence = {}
+        self.message_count = 0
+        self._closed = False
+
+    # --- registration ---------------------------------------------------------------------
+    def _schema(self, name, encoding, data):
+        key = (name, encoding, data)
+        sid = self._schemas.get(key)
+        if sid is None:
+            sid = self._schemas[key] = self._writer.register_schema(name, encoding, data)
+        return sid
+
+    def _channel(self, topic, type_name, encoding, make_schema, metadata=None):
+        entry = self._channels.get(topic)
+        if entry is not None:
+            if entry[1] != type_name or entry[2] != encoding:
+                raise ValueError(f'topic {topic}: already logged as {entry[1]} ({entry[2]}), '
+                                 f'not {type_name} ({encoding})')
+            return entry[0]
+        sid = self._schema(*make_schema())
+        cid = self._writer.register_channel(topic, encoding, sid, metadata or {})
+        self._channels[topic] = (cid, type_name, encoding)
+        self._sequence[cid] = 0
+        return cid
+
+    def ros_channel(self, topic, type_name, qos_yaml=None):
+        """Register ``topic`` as a ROS channel of ``pkg/msg/Type``; return the channel id."""
+        pkg, name = _split_type(type_name)
+        full = f'{pkg}/msg/{name}'
+        meta = {'offered_qos_profiles': qos_yaml or DEFAULT_QOS_YAML}
+        thash = type_hash(full)
+        if thash:
+            meta['topic_type_hash'] = thash
+        return self._channel(
+            topic, full, 'cdr',
+            lambda: (full, 'ros2msg', message_definition(full).encode('utf-8')), meta)
+
+    # --- writing --------------------------------------------------------------------------
+    def _add(self, cid, data, log_time_ns, publish_time_ns):
+        self._check_open()
+        _check_time(log_time_ns)
+        seq = self._sequence[cid] = self._sequence[cid] + 1
+        self._writer.add_message(cid, log_time_ns, bytes(data),
+                                 log_time_ns if publish_time_ns is None else publish_time_ns,
+                                 sequence=seq)
+        self.message_count += 1
+
+    def write_ros_raw(self, topic, type_name, data, log_time_ns, publish_time_ns=None):
+        """Write CDR bytes ``data`` of type ``pkg/msg/Type`` on ``topic`` at ``log_time_ns``."""
+        self._check_open()
+        self._add(self.ros_channel(topic, type_name), data, log_time_ns, publish_time_ns)
+
+    def write_ros(self, topic, msg, log_time_ns, publish_time_ns=None):
+        """Serialize the rclpy message ``msg`` (CDR) and write it on ``topic`` (time in ns)."""
+        from rclpy.serialization import serialize_message
+
+        self.write_ros_raw(topic, ros_type_name(msg), serialize_message(msg), log_time_ns,
+                           publish_time_ns)
+
+    def write_json(self, topic, obj, log_time_ns, schema=None):
+        """Write ``obj`` as a JSON message on ``topic``; ``schema`` is a JSON-schema dict.
+
+        NaN and inf become ``null`` (JSON has no such numbers). The schema name is the schema's
+        ``title`` or else the topic; one topic keeps the schema of its first message.
+        """
+        self._check_open()
+        schema = schema or {'type': 'object'}
+        name = str(schema.get('title') or topic)
+        cid = self._channel(topic, name, 'json', lambda: (
+            name, 'jsonschema', json.dumps(schema, sort_keys=True).encode('utf-8')))
+        data = json.dumps(_finite(obj), default=_json_default, allow_nan=False,
+                          separators=(',', ':')).encode('utf-8')
+        self._add(cid, data, log_time_ns, None)
+
+    def attach(self, name, data, media_type='application/octet-stream', log_time_ns=None):
+        """Attach a file (``data`` bytes or str) named ``name``; log time in ns (default now)."""
+        self._check_open()
+        if isinstance(data, str):
+            data = data.encode('utf-8')
+        now = _now_ns()
+        self._writer.add_attachment(create_time=now,
+                                    log_time=now if log_time_ns is None else
+                                    _check_time(log_time_ns),
+                                    name=name, media_type=media_type, data=bytes(data))
+
+    def attach_parameters(self, node_name, parameters, log_time_ns=None):
+        """Attach a node's parameters ({name: value}) as a ``ros__parameters`` YAML file."""
+        import yaml
+
+        text = yaml.safe_dump({node_name: {'ros__parameters': dict(parameters)}},
+                              sort_keys=True)
+        self.attach(f'{node_name.strip("/").replace("/", "_")}_parameters.yaml', text,
+                    'application/yaml', log_time_ns)
+
+    def add_metadata(self, name, data):
+        """Write a metadata record ``name`` with string key/values ``data``."""
+        self._check_open()
+        self._writer.add_metadata(name, {str(k): str(v) for k, v in data.items()})
+
+    def flush(self):
+        """Finish the chunk in progress and hand it to the operating system."""
+        self._check_open()
+        self._writer.flush()
+
+    # --- life cycle -----------------------------------------------------------------------
+    def _check_open(self):
+        if self._closed:
+            raise ValueError(f'{self.path}: the MCAP logger is closed')
+
+    @property
+    def closed(self):
+        """True once ``close()`` has run."""
+        return self._closed
+
+    def close(self):
+        """Write the last chunk, the summary, the index and the footer; idempotent."""
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            self._writer.finish()
+        finally:
+            self._file.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+def _now_ns():
+    return int(datetime.datetime.now(datetime.timezone.utc).timestamp() * 1e9)
+
+
+class TopicRecorder:
+    """Record topics of a live rclpy graph into an ``McapLogger``, without deserializing.
+
+    ``TopicRecorder(node, logger, topics)`` subscribes with ``raw=True`` to each topic of
+    ``topics`` (names, resolved against the node's namespace) as soon as the graph shows its
+    type, and writes every message with the node clock's time (ns) as log time. Topic types are
+    looked up every ``discovery_period`` seconds, so topics may appear later. ``types`` may map
+    a name to a ``pkg/msg/Type`` to subscribe at once.
+    """
+
+    def __init__(self, node, logger, topics, types=None, qos_depth=100, discovery_period=1.0):
+        """Start recording; ``discovery_period`` in s (0 disables the graph polling)."""
+        self.node = node
+        self.logger = logger
+        self.qos_depth = int(qos_depth)
+        self.counts = {}
+        self._subs = {}
+        self._wanted = [node.resolve_topic_name(t) for t in topics]
+        self._types = {node.resolve_topic_name(k): v for k, v in (types or {}).items()}
+        for topic, type_name in list(self._types.items()):
+            self._subscribe(topic, type_name)
+        self._timer = None
+        if discovery_period and discovery_period > 0:
+            self._timer = node.create_timer(float(discovery_period), self.discover)
+        self.discover()
+
+    def discover(self):
+        """Subscribe to every wanted topic whose type the graph now knows; return how many."""
+        known = dict(self.node.get_topic_names_and_types())
+        for topic in self._wanted:
+            if topic not in self._subs and known.get(topic):
+                self._subscribe(topic, known[topic][0])
+        return len(self._subs)
+
+    def _subscribe(self, topic, type_name):
+        if topic in self._subs:
+            return
+        cls = message_class(type_name)
+        full = ros_type_name(cls)
+        self.logger.ros_channel(topic, full)
+        self.counts[topic] = 0
+
+        def callback(data, topic=topic, full=full):
+            if self.logger.closed:
+                return
+            self.logger.write_ros_raw(topic, full, data,
+                                      self.node.get_clock().now().nanoseconds)
+            self.counts[topic] += 1
+
+        self._subs[topic] = self.node.create_subscription(cls, topic, callback, self.qos_depth,
+                                                          raw=True)
+
+    @property
+    def topics(self):
+        """The topics subscribed so far."""
+        return sorted(self._subs)
+
+    def stop(self):
+        """Destroy the subscriptions and the discovery timer (the logger stays open)."""
+        for sub in self._subs.values():
+            self.node.destroy_subscription(sub)
+        self._subs.clear()
+        if self._timer is not None:
+            self.node.destroy_timer(self._timer)
+            self._timer = None

@@ -1,0 +1,142 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""MCAP logger: ros2 profile, ros2msg schemas, CDR, JSON channels, attachments, recorder."""
+
+import json
+
+import pytest
+
+from conftest import spin_until
+
+
+def read_ros(path, topics=None):
+    """Return the decoded (log time ns, topic, message) of an MCAP file, in log-time order."""
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
+    with open(path, 'rb') as fh:
+        reader = make_reader(fh, decoder_factories=[DecoderFactory()])
+        return [(m.log_time, c.topic, msg)
+                for _s, c, m, msg in reader.iter_decoded_messages(topics=topics)]
+
+
+def _joint_state(i):
+    from sensor_msgs.msg import JointState
+
+    return JointState(name=['phi', 'delta'], position=[0.001 * i, -0.5], velocity=[1.0, float(i)])
+
+
+def test_definition_holds_dependencies_in_msg_convention():
+    from mp3_analysis.mcap_log import message_definition
+
+    text = message_definition('nav_msgs/msg/Odometry')
+    for dep in ('std_msgs/Header', 'builtin_interfaces/Time', 'geometry_msgs/PoseWithCovariance',
+                'geometry_msgs/Pose', 'geometry_msgs/Point', 'geometry_msgs/Quaternion',
+                'geometry_msgs/TwistWithCovariance', 'geometry_msgs/Twist',
+                'geometry_msgs/Vector3'):
+        assert text.count(f'\nMSG: {dep}\n') == 1, dep
+    assert text.count('=' * 80 + '\nMSG: ') == 9
+
+
+def test_written_file_reads_back_with_mcap_ros2_and_rclpy(tmp_path):
+    from mcap.reader import make_reader
+    from rclpy.serialization import deserialize_message
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import Float64
+
+    from mp3_analysis.mcap_log import McapLogger
+
+    path = tmp_path / 'log.mcap'
+    n = 3000
+    with McapLogger(path) as log:
+        for i in range(n):
+            log.write_ros('/mp3/joint_states', _joint_state(i), 1_000_000 * i)
+            if i % 10 == 0:
+                log.write_ros('/mp3/steering_torque', Float64(data=0.1 * i), 1_000_000 * i + 1)
+        log.write_json('/mp3/analysis/eigen', {'speed_mps': 5.0, 're': -1.5, 'im': float('inf'),
+                                               'mode': 'weave'}, 7,
+                       schema={'title': 'mp3_stability/Eigen', 'type': 'object',
+                               'properties': {'speed_mps': {'type': 'number'}}})
+        log.attach_parameters('/mp3/simulator', {'rate': 1000.0, 'vehicle': 'mp3'})
+    got = read_ros(path, ['/mp3/joint_states'])
+    assert len(got) == n
+    assert [t for t, _c, _m in got] == [1_000_000 * i for i in range(n)]
+    assert list(got[123][2].position) == pytest.approx([0.123, -0.5])
+    with open(path, 'rb') as fh:
+        reader = make_reader(fh)
+        header = reader.get_header()
+        summary = reader.get_summary()
+        assert header.profile == 'ros2'
+        assert summary.statistics.message_count == n + n // 10 + 1
+        assert summary.statistics.chunk_count > 1
+        schemas = {s.name: s for s in summary.schemas.values()}
+        assert schemas['sensor_msgs/msg/JointState'].encoding == 'ros2msg'
+        assert schemas['mp3_stability/Eigen'].encoding == 'jsonschema'
+        for ch in summary.channels.values():
+            if ch.message_encoding == 'cdr':
+                assert 'offered_qos_profiles' in ch.metadata
+                assert ch.metadata['topic_type_hash'].startswith('RIHS01_')
+        for cidx in summary.chunk_indexes:
+            assert cidx.compression == 'zstd'
+            assert cidx.uncompressed_size < 80 * 1024
+        raw = [(c.topic, m) for _s, c, m in reader.iter_messages()]
+        js = [m for t, m in raw if t == '/mp3/analysis/eigen']
+        assert json.loads(js[0].data) == {'speed_mps': 5.0, 're': -1.5, 'im': None,
+                                          'mode': 'weave'}
+        torques = [deserialize_message(m.data, Float64).data
+                   for t, m in raw if t == '/mp3/steering_torque']
+        assert torques == pytest.approx([0.1 * i for i in range(0, n, 10)])
+        js0 = deserialize_message(next(m for t, m in raw if t == '/mp3/joint_states').data,
+                                  JointState)
+        assert list(js0.name) == ['phi', 'delta']
+        atts = list(reader.iter_attachments())
+        assert atts[0].media_type == 'application/yaml'
+        assert b'ros__parameters' in atts[0].data
+
+
+def test_bad_arguments(tmp_path):
+    from std_msgs.msg import Float64
+
+    from mp3_analysis.mcap_log import McapLogger
+
+    log = McapLogger(tmp_path / 'x.mcap')
+    with pytest.raises(ValueError):
+        log.write_ros('/a', Float64(), -1)
+    with pytest.raises(ValueError):
+        log.write_ros('/a', Float64(), 1.5)
+    log.write_ros('/a', Float64(), 1)
+    with pytest.raises(ValueError):
+        log.write_json('/a', {}, 2)
+    log.close()
+    log.close()
+    with pytest.raises(ValueError):
+        log.write_ros('/a', Float64(), 3)
+
+
+@pytest.mark.ros
+def test_topic_recorder_records_raw_messages(ros_context, executor, tmp_path):
+    import rclpy
+    from std_msgs.msg import Float64
+
+    from mp3_analysis.mcap_log import McapLogger, TopicRecorder
+
+    node = rclpy.create_node('recorder', namespace='/mp3', context=ros_context)
+    executor.add_node(node)
+    pub = node.create_publisher(Float64, 'steering_torque', 100)
+    log = McapLogger(tmp_path / 'rec.mcap')
+    rec = TopicRecorder(node, log, ['steering_torque'], discovery_period=0.1)
+    assert spin_until(executor, lambda: rec.topics == ['/mp3/steering_torque'])
+    sent = [0]
+
+    def publish_until_recorded():
+        if sent[0] < 50 and pub.get_subscription_count() > 0:
+            pub.publish(Float64(data=float(sent[0])))
+            sent[0] += 1
+        return rec.counts['/mp3/steering_torque'] >= 50
+
+    assert spin_until(executor, publish_until_recorded, max_spins=2000, step=0.01)
+    rec.stop()
+    log.close()
+    vals = [m.data for _t, _c, m in read_ros(tmp_path / 'rec.mcap')]
+    assert vals == [float(i) for i in range(50)]
+    node.destroy_node()
