@@ -15,7 +15,9 @@ import sys
 from mp3_sim.errors import InputError
 
 # Modules providing sub-commands, in the order of `--help`. A module is listed once it exists.
-SUBCOMMAND_MODULES = []
+SUBCOMMAND_MODULES = [
+    'mp3_analysis.mcap_cli',
+]
 
 
 class _Parser(argparse.ArgumentParser):
