@@ -1,0 +1,114 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""``replay`` node: publish the messages of an MCAP recording with their original timing.
+
+Parameters (``config/ros/replay.yaml``):
+
+- ``file`` (string): the MCAP recording;
+- ``rate`` (double, > 0): speed factor (2.0 plays twice as fast);
+- ``loop`` (bool): start again at the end; otherwise the node exits once everything is out;
+- ``topics`` (string array): recorded topics to replay; empty means all ROS topics;
+- ``remap`` (string array of ``from:=to``): publish recorded topic ``from`` on ``to``. Standard
+  ROS remapping (``-r from:=to``) applies on top, to the published names;
+- ``publish_clock`` (bool): publish ``/clock`` (rosgraph_msgs/Clock) from the recorded log
+  times, so that nodes with ``use_sim_time`` follow the ride;
+- ``wait_for_subscribers`` (integer >= 0): hold the start until each publisher has that many
+  subscribers (0: start at once), so that nothing is sent before the graph is connected;
+- ``tick_period`` (double, s): how often due messages are sent (timing resolution);
+- ``qos_depth`` (integer > 0): publisher history depth (reliable, volatile).
+
+Publishers get the recorded types (``pkg/msg/Type`` imported from the schema name) and send
+the recorded CDR bytes unchanged. Timing runs on the steady clock, never on ``/clock``, which
+this node may itself be publishing.
+"""
+
+import time
+
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+
+from mp3_analysis.mcap_log import message_class
+from mp3_driver.node_common import DEFAULT_NAMESPACE, non_negative, Params, positive, run
+from mp3_driver.replay import parse_remaps, Player
+
+
+class ReplayNode(Node):
+    """Publish an MCAP recording; ``finished`` turns True at its end (unless looping)."""
+
+    NODE_NAME = 'replay'
+
+    def __init__(self, **kwargs):
+        """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
+        kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
+        super().__init__(self.NODE_NAME, **kwargs)
+        p = Params(self)
+        path = p.get('file', '', str, description='MCAP recording to replay')
+        rate = p.get('rate', 1.0, float, positive, '> 0', 'speed factor')
+        loop = p.get('loop', False, bool, description='replay forever')
+        topics = p.get('topics', [], 'str_list', description='recorded topics; empty = all')
+        remap = parse_remaps(p.get('remap', [], 'str_list', description='from:=to pairs'))
+        self.publish_clock = p.get('publish_clock', False, bool,
+                                   description='publish /clock from the log times')
+        self.wait_for = p.get('wait_for_subscribers', 0, int, non_negative, '>= 0')
+        period = p.get('tick_period', 0.001, float, lambda x: 1e-4 <= x <= 1.0,
+                       '1e-4 .. 1 s', 'send period (s)')
+        depth = p.get('qos_depth', 1000, int, positive, '> 0')
+        self.player = Player(path, topics, remap, rate, loop)
+        self.pubs = {}
+        for topic, type_name in sorted(self.player.publications.items()):
+            self.pubs[topic] = self.create_publisher(message_class(type_name), topic, depth)
+        self.clock_pub = None
+        if self.publish_clock:
+            from rosgraph_msgs.msg import Clock as ClockMsg
+
+            self._clock_msg = ClockMsg
+            self.clock_pub = self.create_publisher(ClockMsg, '/clock', 10)
+        self.finished = False
+        self._steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._timer = self.create_timer(period, self.tick, clock=self._steady)
+        self.get_logger().info(
+            f'replaying {path} ({len(self.pubs)} topics, rate {rate:g}'
+            f'{", looping" if loop else ""})')
+
+    def ready(self):
+        """True when every publisher has ``wait_for_subscribers`` subscribers."""
+        return all(pub.get_subscription_count() >= self.wait_for for pub in self.pubs.values())
+
+    def tick(self, now_ns=None):
+        """Send what is due at steady time ``now_ns`` (default: now); return how many."""
+        if now_ns is None:
+            now_ns = time.monotonic_ns()
+        if self.player.finished:
+            # Linger half a second after the last message so reliable delivery completes
+            # before the process exits.
+            self.finished = now_ns >= self._finished_at + 500_000_000
+            return 0
+        if not self.player.started and not self.ready():
+            return 0
+        due = self.player.due(now_ns)
+        if self.clock_pub is not None:
+            msg = self._clock_msg()
+            t = self.player.log_time(now_ns)
+            if due:
+                t = max(t, due[-1][1])
+            msg.clock.sec, msg.clock.nanosec = divmod(t, 1_000_000_000)
+            self.clock_pub.publish(msg)
+        for topic, _log_time, data in due:
+            self.pubs[topic].publish(data)
+        if self.player.finished:
+            self._finished_at = now_ns
+            self.get_logger().info(f'replay finished: {self.player.published} messages')
+        return len(due)
+
+    def close(self):
+        """Stop the timer (called before the node is destroyed)."""
+        self.destroy_timer(self._timer)
+
+
+def main(argv=None):
+    """Entry point of ``ros2 run mp3_stability replay``."""
+    return run(ReplayNode, argv)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

@@ -1,0 +1,129 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Replay of MCAP recordings: timing schedule, selection, remapping, in-process publishing."""
+
+import pytest
+
+from conftest import spin_until
+from mp3_sim.errors import InputError
+
+MS = 1_000_000
+
+
+@pytest.fixture
+def recording(tmp_path):
+    """An MCAP file: Float64 torque every 10 ms, JointState every 20 ms, one JSON result."""
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import Float64
+
+    from mp3_analysis.mcap_log import McapLogger
+
+    path = tmp_path / 'ride.mcap'
+    with McapLogger(path) as log:
+        for i in range(40):
+            t = 1_000 * MS + 10 * MS * i
+            log.write_ros('/mp3/steering_torque', Float64(data=0.5 * i), t)
+            if i % 2 == 0:
+                log.write_ros('/mp3/joint_states',
+                              JointState(name=['phi'], position=[0.01 * i]), t + 1)
+        log.write_json('/mp3/analysis/eigen', {'speed_mps': 3.0}, 1_000 * MS)
+    return str(path)
+
+
+def test_schedule_follows_recorded_time_and_rate(recording):
+    from mp3_driver.replay import Player
+
+    player = Player(recording, rate=2.0)
+    assert player.publications == {'/mp3/steering_torque': 'std_msgs/msg/Float64',
+                                   '/mp3/joint_states': 'sensor_msgs/msg/JointState'}
+    first = player.due(0)
+    assert [(t, lt) for t, lt, _d in first] == [('/mp3/steering_torque', 1_000 * MS)]
+    # 10 ms of wall time at rate 2 is 20 ms of recording: torques 1, 2 and states 0, 2.
+    got = player.due(10 * MS)
+    assert [lt - 1_000 * MS for _t, lt, _d in got] == [1, 10 * MS, 20 * MS]
+    rest = player.due(10**12)
+    times = [lt for _t, lt, _d in first + got + rest]
+    assert times == sorted(times) and len(times) == 60
+    assert player.finished and player.due(10**13) == []
+
+
+def test_selection_remap_and_loop(recording):
+    from mp3_driver.replay import parse_remaps, Player
+
+    remap = parse_remaps(['/mp3/steering_torque:=/mp3/replayed/steering_torque'])
+    player = Player(recording, topics=['/mp3/steering_torque'], remap=remap, loop=True)
+    assert list(player.publications) == ['/mp3/replayed/steering_torque']
+    got = player.due(0) + player.due(1000 * MS)
+    assert len(got) > 80 and player.loops >= 2 and not player.finished
+    times = [lt for _t, lt, _d in got]
+    assert all(b > a for a, b in zip(times, times[1:]))
+    assert got[40][1] - got[0][1] == player.loop_shift_ns > 390 * MS
+    assert got[40][2] == got[0][2]
+
+
+def test_bad_parameters_are_refused_naming_them(recording, tmp_path):
+    from mp3_driver.replay import parse_remaps, Player
+
+    for pairs in (['nope'], [':=/x'], ['/a:=']):
+        with pytest.raises(InputError, match='remap'):
+            parse_remaps(pairs)
+    with pytest.raises(InputError, match='topics'):
+        Player(recording, topics=['/no/such'])
+    with pytest.raises(InputError, match='rate'):
+        Player(recording, rate=0.0)
+    with pytest.raises(InputError, match='file'):
+        Player(str(tmp_path / 'missing.mcap'))
+    (tmp_path / 'junk.mcap').write_bytes(b'junk' * 10)
+    with pytest.raises(InputError, match='junk.mcap'):
+        Player(str(tmp_path / 'junk.mcap'))
+
+
+@pytest.mark.ros
+def test_node_publishes_recorded_messages_in_order(ros_context, executor, recording):
+    import rclpy
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import Float64
+
+    from mp3_driver.replay_node import ReplayNode
+
+    listener = rclpy.create_node('listener', namespace='/mp3', context=ros_context)
+    got = []
+    listener.create_subscription(Float64, 'replayed/torque', lambda m: got.append(m.data), 1000)
+    states = []
+    listener.create_subscription(JointState, 'joint_states', states.append, 1000)
+    node = ReplayNode(context=ros_context, parameter_overrides=[
+        Parameter('file', value=recording),
+        Parameter('rate', value=50.0),
+        Parameter('remap', value=['/mp3/steering_torque:=/mp3/replayed/torque']),
+        Parameter('publish_clock', value=True),
+        Parameter('wait_for_subscribers', value=1)])
+    clocks = []
+    from rosgraph_msgs.msg import Clock
+
+    listener.create_subscription(Clock, '/clock', clocks.append, 1000)
+    executor.add_node(listener)
+    executor.add_node(node)
+    assert spin_until(executor, lambda: len(got) == 40 and len(states) == 20,
+                      max_spins=4000, step=0.01)
+    assert got == [0.5 * i for i in range(40)]
+    assert [s.position[0] for s in states] == pytest.approx([0.01 * i for i in range(0, 40, 2)])
+    assert clocks
+    stamps = [c.clock.sec * 10**9 + c.clock.nanosec for c in clocks]
+    assert stamps == sorted(stamps) and stamps[0] >= 1_000 * MS
+    node.destroy_node()
+    listener.destroy_node()
+
+
+@pytest.mark.ros
+def test_node_refuses_mistyped_parameter(ros_context, recording):
+    from rclpy.parameter import Parameter
+
+    from mp3_driver.replay_node import ReplayNode
+
+    with pytest.raises(InputError, match="parameter 'rate'"):
+        ReplayNode(context=ros_context, parameter_overrides=[
+            Parameter('file', value=recording), Parameter('rate', value='fast')])
+    with pytest.raises(InputError, match="parameter 'rate'"):
+        ReplayNode(context=ros_context, parameter_overrides=[
+            Parameter('file', value=recording), Parameter('rate', value=-1.0)])
