@@ -1,0 +1,172 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""A small symbolic multibody layer: rigid bodies, Lagrange's equations, virtual work.
+
+Everything is CasADi SX. Positions and orientations of bodies are expressions of the
+generalized coordinates ``q``; velocities follow by automatic differentiation, never by hand.
+
+Equations (Sponziello et al. 2008, eqs. 1-9):
+  T = sum 1/2 m vG.vG + 1/2 Omega.I Omega = 1/2 q'^T B(q) q'            (eqs. 3-4)
+  B q'' + dB/dt q' - dT/dq + dV/dq = Q + Phi_q^T lambda                (Lagrange, eq. 1)
+  Phi(q) = 0 (rigid contacts; lambda = their normal forces)
+with the generalized forces Q from the virtual power of forces at points and torques on bodies
+(eqs. 7-9). The ground-plane velocities of the reference point P2 are replaced by body-frame
+ones (u, v) through q' = S(psi) w (eq. 5); premultiplying by S^T gives equations autonomous in
+x, y and psi (eq. 6).
+
+Axes: ISO 8855 with z up (x forward, y left). Rotations are right-handed.
+"""
+
+import casadi as ca
+
+
+def rot_x(a):
+    """Rotation matrix about x by angle ``a`` (rad)."""
+    c, s = ca.cos(a), ca.sin(a)
+    return ca.vertcat(ca.horzcat(1, 0, 0), ca.horzcat(0, c, -s), ca.horzcat(0, s, c))
+
+
+def rot_y(a):
+    """Rotation matrix about y by angle ``a`` (rad)."""
+    c, s = ca.cos(a), ca.sin(a)
+    return ca.vertcat(ca.horzcat(c, 0, s), ca.horzcat(0, 1, 0), ca.horzcat(-s, 0, c))
+
+
+def rot_z(a):
+    """Rotation matrix about z by angle ``a`` (rad)."""
+    c, s = ca.cos(a), ca.sin(a)
+    return ca.vertcat(ca.horzcat(c, -s, 0), ca.horzcat(s, c, 0), ca.horzcat(0, 0, 1))
+
+
+def rot_axis(e, a):
+    """Rotation matrix about the unit axis ``e`` (3-vector) by ``a`` (rad), Rodrigues."""
+    e = ca.vec(ca.SX(e)) if not isinstance(e, ca.SX) else e
+    k = skew(e)
+    return ca.SX.eye(3) + ca.sin(a) * k + (1 - ca.cos(a)) * (k @ k)
+
+
+def skew(v):
+    """Cross-product matrix of the 3-vector ``v``."""
+    return ca.vertcat(ca.horzcat(0, -v[2], v[1]),
+                      ca.horzcat(v[2], 0, -v[0]),
+                      ca.horzcat(-v[1], v[0], 0))
+
+
+def vee(m):
+    """Inverse of :func:`skew` for a skew-symmetric 3x3 matrix (averaged for robustness)."""
+    return 0.5 * ca.vertcat(m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1])
+
+
+def inertia_tensor(ixx, iyy, izz, ixz, ixy=0, iyz=0):
+    """Inertia tensor (tensor components, kg m^2) as a 3x3 SX matrix."""
+    return ca.vertcat(ca.horzcat(ixx, ixy, ixz),
+                      ca.horzcat(ixy, iyy, iyz),
+                      ca.horzcat(ixz, iyz, izz))
+
+
+class Body:
+    """A rigid body: mass, centre of mass and inertia, placed by expressions of ``q``.
+
+    ``com`` is the centre of mass in ground axes, ``rot`` the rotation body -> ground, and
+    ``inertia`` the tensor about the centre of mass in *body* axes. ``spin`` (optional) is
+    ``(rate, axis_body)``: an extra angular velocity about a body-fixed axis of symmetry, used
+    for wheels so that their orientation matrices need not contain the spin angle (valid
+    because a wheel's inertia is axisymmetric about its axle).
+    """
+
+    def __init__(self, name, mass, com, rot, inertia, spin=None):
+        """Store the body; all arguments may be SX expressions."""
+        self.name = name
+        self.mass = mass
+        self.com = com
+        self.rot = rot
+        self.inertia = inertia
+        self.spin = spin
+
+
+class System:
+    """Collects bodies, potentials and generalized forces, and forms Lagrange's equations."""
+
+    def __init__(self, q, qd, gravity):
+        """Create a system in coordinates ``q`` with rates ``qd`` (SX column vectors)."""
+        self.q = q
+        self.qd = qd
+        self.g = gravity
+        self.bodies = []
+        self.potential = ca.SX(0)
+        self.Q = ca.SX.zeros(q.numel())
+
+    # ---- kinematics ------------------------------------------------------------------
+    def velocity(self, point):
+        """Ground-frame velocity of a point given by an expression of ``q``."""
+        return ca.jtimes(point, self.q, self.qd)
+
+    def angular_velocity(self, body):
+        """Angular velocity of ``body`` in ground axes: vee(R' R^T) plus its spin."""
+        rdot = ca.jtimes(ca.vec(body.rot), self.q, self.qd)
+        rdot = ca.reshape(rdot, 3, 3)
+        w = vee(rdot @ body.rot.T)
+        if body.spin is not None:
+            rate, axis = body.spin
+            w = w + rate * (body.rot @ axis)
+        return w
+
+    def point_velocity_on(self, body, point):
+        """Velocity of the material point of ``body`` currently at ``point`` (ground axes)."""
+        w = self.angular_velocity(body)
+        return self.velocity(body.com) + ca.cross(w, point - body.com)
+
+    # ---- model building ----------------------------------------------------------------
+    def add_body(self, body):
+        """Add a body: its kinetic energy and its gravity potential (z up)."""
+        self.bodies.append(body)
+        self.potential += body.mass * self.g * body.com[2]
+        return body
+
+    def add_potential(self, v):
+        """Add a potential energy term (J)."""
+        self.potential += v
+
+    def add_generalized_force(self, q_force):
+        """Add a generalized force vector directly (for forces on relative coordinates)."""
+        self.Q += q_force
+
+    def add_point_force(self, velocity_of_point, force):
+        """Add a force (N, ground axes) by its virtual power on the point's velocity."""
+        self.Q += ca.jacobian(velocity_of_point, self.qd).T @ force
+
+    def add_body_torque(self, body, torque):
+        """Add a torque (N m, ground axes) acting on ``body``."""
+        self.Q += ca.jacobian(self.angular_velocity(body), self.qd).T @ torque
+
+    # ---- energies and equations --------------------------------------------------------
+    def kinetic_energy(self):
+        """T = sum 1/2 m vG.vG + 1/2 Omega.I Omega (J)."""
+        t = ca.SX(0)
+        for b in self.bodies:
+            v = self.velocity(b.com)
+            w_body = b.rot.T @ self.angular_velocity(b)
+            t += 0.5 * b.mass * ca.dot(v, v) + 0.5 * ca.dot(w_body, b.inertia @ w_body)
+        return t
+
+    def mass_matrix(self):
+        """B(q) = d2T/dq'2, assembled from body Jacobians (symmetric by construction)."""
+        n = self.q.numel()
+        m = ca.SX.zeros(n, n)
+        for b in self.bodies:
+            jv = ca.jacobian(self.velocity(b.com), self.qd)
+            jw = ca.jacobian(b.rot.T @ self.angular_velocity(b), self.qd)
+            m += b.mass * (jv.T @ jv) + jw.T @ b.inertia @ jw
+        return m
+
+    def lagrange_terms(self):
+        """Return (B, h) with B q'' = h the unconstrained equations of motion.
+
+        h = Q - dV/dq - (d/dq (B q')) q' + dT/dq, all by automatic differentiation.
+        """
+        b = self.mass_matrix()
+        t = 0.5 * ca.dot(self.qd, b @ self.qd)
+        p = b @ self.qd
+        h = (self.Q - ca.gradient(self.potential, self.q)
+             - ca.jtimes(p, self.q, self.qd) + ca.gradient(t, self.q))
+        return b, h
