@@ -62,7 +62,10 @@ class Params:
                     or not all(isinstance(v, inner) and not isinstance(v, bool)
                                for v in value)):
                 raise InputError(f'expected a {want}, got {value!r}', where=where)
-            return [str(v) if kind == 'str_list' else float(v) for v in value]
+            if kind == 'str_list':
+                # A YAML parameter file cannot hold a typed empty array, so [''] means empty.
+                return [str(v) for v in value if str(v)]
+            return [float(v) for v in value]
         if kind is float and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
         if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):

@@ -1,0 +1,175 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""``rider_input`` node: HIL rider-input injection into the simulator.
+
+Publishes ``steering_torque`` (std_msgs/Float64, N m) and ``drive_force`` (std_msgs/Float64, N)
+at ``publish_rate`` Hz, relative names so the namespace (default ``/mp3``) applies, and a
+diagnostic_msgs/DiagnosticArray on ``/diagnostics`` every ``diagnostics_period`` s.
+
+Parameters (``config/ros/rider_input.yaml``; units N m, N, s, Hz):
+
+- ``source``: ``topic`` (live handlebar sensor), ``file`` (manoeuvre YAML/CSV, see
+  ``mp3_driver.manoeuvre``) or ``mcap`` (a recording);
+- ``mode``: ``replace`` (publish the input alone) or ``add`` (subscribe to the virtual
+  driver's ``driver_torque_topic``/``driver_force_topic`` and publish driver + input);
+- ``input_type`` (source ``topic``): ``wrench`` (geometry_msgs/WrenchStamped on
+  ``wrench_topic``: torque.z steering torque, force.x drive force) or ``float64``
+  (std_msgs/Float64 on ``torque_topic`` and ``force_topic``);
+- ``file``: manoeuvre or MCAP file; ``mcap_torque_topic``/``mcap_force_topic``: recorded
+  topics (Float64 or WrenchStamped); ``loop``: repeat the manoeuvre; ``start_delay`` (s);
+- ``max_steering_torque``, ``max_drive_force``: saturation (> 0);
+- ``steering_torque_rate``, ``drive_force_rate``: rate limits (> 0, N m/s and N/s);
+- ``timeout``: watchdog (s): a live source or the driver silent longer than this counts as
+  zero;
+- ``publish_rate`` (Hz), ``diagnostics_period`` (s).
+
+Time is the node clock, so ``use_sim_time`` makes shaping and the watchdog follow ``/clock``.
+"""
+
+import math
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import WrenchStamped
+from rclpy.node import Node
+from std_msgs.msg import Float64
+
+from mp3_driver.node_common import DEFAULT_NAMESPACE, one_of, Params, positive, run
+from mp3_driver.rider_input import RiderInput
+
+_NS = 1e-9
+
+
+class RiderInputNode(Node):
+    """Rider input from a live topic, a manoeuvre file or an MCAP recording."""
+
+    NODE_NAME = 'rider_input'
+
+    def __init__(self, **kwargs):
+        """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
+        kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
+        super().__init__(self.NODE_NAME, **kwargs)
+        p = Params(self)
+        source = p.get('source', 'topic', str, one_of('topic', 'file', 'mcap'),
+                       'topic, file, mcap')
+        mode = p.get('mode', 'replace', str, one_of('replace', 'add'), 'replace, add')
+        input_type = p.get('input_type', 'wrench', str, one_of('wrench', 'float64'),
+                           'wrench, float64')
+        wrench_topic = p.get('wrench_topic', 'handlebar/wrench')
+        torque_topic = p.get('torque_topic', 'handlebar/steering_torque')
+        force_topic = p.get('force_topic', 'handlebar/drive_force')
+        drv_torque = p.get('driver_torque_topic', 'driver/steering_torque')
+        drv_force = p.get('driver_force_topic', 'driver/drive_force')
+        path = p.get('file', '')
+        mcap_torque = p.get('mcap_torque_topic', '/mp3/steering_torque')
+        mcap_force = p.get('mcap_force_topic', '/mp3/drive_force')
+        loop = p.get('loop', False)
+        start_delay = p.get('start_delay', 0.0, float, lambda x: x >= 0, '>= 0 s')
+        lim = (p.get('max_steering_torque', 60.0, float, positive, '> 0 N m'),
+               p.get('max_drive_force', 5000.0, float, positive, '> 0 N'))
+        rates = (p.get('steering_torque_rate', 600.0, float, positive, '> 0 N m/s'),
+                 p.get('drive_force_rate', 50000.0, float, positive, '> 0 N/s'))
+        timeout = p.get('timeout', 0.2, float, positive, '> 0 s')
+        rate_hz = p.get('publish_rate', 200.0, float, lambda x: 0 < x <= 10000, '0 .. 10000 Hz')
+        diag = p.get('diagnostics_period', 1.0, float, positive, '> 0 s')
+
+        manoeuvre = None
+        self.skipped = 0
+        if source == 'file':
+            from mp3_driver.manoeuvre import load
+            from mp3_sim.errors import InputError
+
+            if not path:
+                raise InputError('source file needs a manoeuvre file', where="parameter 'file'")
+            manoeuvre = load(path)
+        elif source == 'mcap':
+            from mp3_driver.rider_input import mcap_manoeuvre
+
+            manoeuvre, self.skipped = mcap_manoeuvre(path, mcap_torque, mcap_force)
+        self.core = RiderInput(mode, lim, rates, timeout, manoeuvre, start_delay, loop)
+
+        if source == 'topic':
+            if input_type == 'wrench':
+                self.create_subscription(WrenchStamped, wrench_topic, self.on_wrench, 10)
+            else:
+                self.create_subscription(Float64, torque_topic, self.on_torque, 10)
+                self.create_subscription(Float64, force_topic, self.on_force, 10)
+        if mode == 'add':
+            self.create_subscription(Float64, drv_torque, self.on_driver_torque, 10)
+            self.create_subscription(Float64, drv_force, self.on_driver_force, 10)
+        self.torque_pub = self.create_publisher(Float64, 'steering_torque', 10)
+        self.force_pub = self.create_publisher(Float64, 'drive_force', 10)
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self._timer = self.create_timer(1.0 / rate_hz, self.tick)
+        self._diag_timer = self.create_timer(diag, self.publish_diagnostics)
+        self._reported_drops = 0
+        self.get_logger().info(f'rider input: source {source}, mode {mode}')
+
+    def _now(self):
+        return self.get_clock().now().nanoseconds * _NS
+
+    def _count(self, accepted):
+        if not accepted and self.core.dropped > self._reported_drops:
+            self._reported_drops = self.core.dropped
+            self.get_logger().warn(f'non-finite input dropped ({self.core.dropped} so far); '
+                                   'keeping the last good value', throttle_duration_sec=1.0)
+
+    # --- inputs ---------------------------------------------------------------------------
+    def on_wrench(self, msg):
+        """Live WrenchStamped: torque.z is the steering torque, force.x the drive force."""
+        w = msg.wrench
+        self._count(self.core.set_live(w.torque.z, w.force.x, self._now()))
+
+    def on_torque(self, msg):
+        """Live steering torque (N m)."""
+        self._count(self.core.set_live(torque=msg.data, now=self._now()))
+
+    def on_force(self, msg):
+        """Live drive force (N)."""
+        self._count(self.core.set_live(force=msg.data, now=self._now()))
+
+    def on_driver_torque(self, msg):
+        """The virtual driver's steering torque (N m), mode ``add``."""
+        self._count(self.core.set_driver(torque=msg.data, now=self._now()))
+
+    def on_driver_force(self, msg):
+        """The virtual driver's drive force (N), mode ``add``."""
+        self._count(self.core.set_driver(force=msg.data, now=self._now()))
+
+    # --- outputs --------------------------------------------------------------------------
+    def tick(self, now_ns=None):
+        """Publish the inputs for time ``now_ns`` (default: the node clock); return them."""
+        now = self._now() if now_ns is None else now_ns * _NS
+        torque, force = self.core.output(now)
+        if math.isfinite(torque) and math.isfinite(force):
+            self.torque_pub.publish(Float64(data=torque))
+            self.force_pub.publish(Float64(data=force))
+        return torque, force
+
+    def publish_diagnostics(self):
+        """Publish the counters as one DiagnosticStatus."""
+        level, message, values = self.core.status()
+        if self.skipped:
+            values['recording_nonfinite_skipped'] = self.skipped
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.WARN if level else DiagnosticStatus.OK,
+            name=f'{self.get_fully_qualified_name()}: rider input',
+            hardware_id='handlebar', message=message,
+            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+        arr = DiagnosticArray(status=[status])
+        arr.header.stamp = self.get_clock().now().to_msg()
+        self.diag_pub.publish(arr)
+        return status
+
+    def close(self):
+        """Stop the timers (called before the node is destroyed)."""
+        self.destroy_timer(self._timer)
+        self.destroy_timer(self._diag_timer)
+
+
+def main(argv=None):
+    """Entry point of ``ros2 run mp3_stability rider_input``."""
+    return run(RiderInputNode, argv)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
