@@ -1,0 +1,115 @@
+# MP3-like tilting three-wheeler (two leaning, steering front wheels on a four-link
+# parallelogram, one rear wheel on a swinging engine unit), with a 75 kg rider.
+#
+# THIS IS NOT PIAGGIO DATA. It is a plausible parameter set built from public data (track,
+# wheel and tyre sizes, mass, suspension travel, lean angle: /work/shared/reference/
+# mp3_public.yaml and the press / Wikipedia sources it cites) and engineering estimates (caster,
+# trail, every mass centre, every inertia, the linkage, springs and dampers), scaled from
+# Cossalter, Motorcycle Dynamics 2nd ed. (2006) Table 7.2 (reference/cossalter.yaml) and Sharp,
+# Evangelou & Limebeer, Multibody Syst. Dyn. 12 (2004) 251-283 (reference/sharp2004.yaml).
+# Every number says which. The paper (Sponziello, Frendo, Guiggiani, SAE 2008-32-0062) gives no
+# numbers.
+#
+# Schema, units, axes: config/vehicles/SCHEMA.md (SI; ISO 8855 x fwd, y left, z up; origin at
+# the rear contact; points [x, z]; inertias about the own mass centre, tensor components;
+# front parts for the LEFT assembly). Reference configuration = static ride height with the
+# rider: the spring forces at stroke 0 carry the static loads (computed from the masses below,
+# rigid-vehicle moment balance, vertical loads only).
+#
+# Design figures (derived from the numbers below, for checking): total mass 279.0 kg (204 kg
+# vehicle + 75 kg rider); mass centre x 0.687 m, z 0.588 m; static front share 0.461
+# (1262 N on the two fronts, 1476 N rear); kerb (no rider) front share 0.507, mass centre
+# height 0.436 m; main body + rider mass centre height 0.690 m; steering axis meets the ground
+# at x = 1.575 m, fork offset (wheel centre ahead of the axis, normal to it) 0.027 m.
+# Wheel radii assumed in this layout: front 0.2364 m (120/70-12: 6 in rim + 0.70 x 120 mm),
+# rear 0.2434 m (130/70-12); the tyre files are authoritative (`radius` is checked against them).
+name: mp3
+architecture: three_wheeler
+description: "MP3-like tilting three-wheeler (public data + engineering estimates, NOT Piaggio data), 75 kg rider"
+
+gravity: {value: 9.81, source: "standard gravity, rounded as in Meijaard 2007 (reference/meijaard2007_benchmark.yaml g)"}
+wheelbase: {value: 1.49, source: "estimate: reference/mp3_public.yaml gives 1.547 m only for an MP3 LT with a 14-inch rear (Cycle News 2014, low confidence); the 12-inch-rear MP3 is shorter; 1.49 m taken (between that and the Tricity's 1.308 m)"}
+track: {value: 0.42, source: "reference/mp3_public.yaml piaggio_mp3.front_track_m.standard (gpone.com 2006-05-11: 'carreggiata anteriore di soli 420 mm')"}
+
+rear_wheel:
+  tyre: mp3_rear_130_70_12     # reference/mp3_public.yaml tyres.original_2006.rear (powersportsbusiness.com 2006)
+  radius: {value: 0.2434, source: "estimate: nominal unloaded radius of a 130/70-12 (6 in rim radius 0.1524 m + 0.70 x 0.130 m sidewall); the tyre file mp3_rear_130_70_12 is authoritative"}
+  mass: {value: 8.0, source: "estimate: 130/70-12 scooter tyre ~3.8 kg + cast 12-inch rim ~3.2 kg + 240 mm disc ~1 kg (reference/mp3_public.yaml brakes: three 240 mm discs)"}
+  ixx: {value: 0.12, source: "estimate: diametral ~ iyy/2 + m w^2/12 (w ~0.13 m)"}
+  iyy: {value: 0.22, source: "estimate: tyre 3.8 kg at radius of gyration ~0.20 m (0.15) + rim and disc 4.2 kg at ~0.13 m (0.07); cf. Sharp 2004 rear 17-inch wheel 0.638 (reference/sharp2004.yaml bodies.rear_wheel) scaled by m r^2"}
+
+rear_unit:
+  mass: {value: 34.0, source: "estimate: 250-300 cc scooter swinging engine unit (engine, CVT, final drive, exhaust, air box, swinging-arm link) without the wheel; about 1/6 of the 204 kg vehicle"}
+  com: {value: [0.24, 0.30], source: "estimate: engine unit mass centre between the axle and the pivot, low (typical scooter layout)"}
+  inertia: {value: {ixx: 0.60, iyy: 1.28, izz: 1.37, ixz: 0.05}, source: "estimate: 34 kg box 0.60 x 0.35 x 0.30 m (m(b^2+c^2)/12); small ixz for the forward-up cylinder; lateral asymmetry (CVT case on the left) neglected (symmetric schema)"}
+  pivot: {value: [0.52, 0.36], source: "estimate: scooter engine-unit pivot (link to the frame) ahead of the unit, above the axle; swinging-arm length 0.54 m"}
+
+rear_suspension:
+  unit_point: {value: [-0.02, 0.31], source: "estimate: twin shock lower mount on the transmission case just behind and above the axle"}
+  body_point: {value: [0.06, 0.64], source: "estimate: upper mount on the frame under the seat; unit length 0.340 m, inclined 14 deg, motion ratio (unit stroke / axle travel) 0.987"}
+  spring:
+    stroke: {value: [-0.03, 0.0, 0.02, 0.04, 0.06, 0.078], source: "estimate: unit stroke from 0.03 m extension (top-out) to 0.078 m bump; total 0.108 m = 0.110 m wheel travel x 0.987 (reference/mp3_public.yaml suspension_travel_m.rear, bikespecs 2008, converted)"}
+    force: {value: [741.0, 1234.0, 1563.0, 1923.0, 2343.0, 2811.0], source: "estimate: both shocks together; 1234 N at stroke 0 = static rear load 1476 N held by the unit (moment balance of rear unit + wheel about the pivot); rate 16.4 kN/m rising to 26 kN/m (progressive), i.e. a wheel rate of 16 kN/m ~ 1.7 Hz for ~140 kg sprung mass over the rear"}
+  damping: {value: 950.0, source: "estimate: ~0.3 of critical at the wheel (2 x 0.3 x sqrt(16 kN/m x 140 kg) = 900 N s/m) / motion ratio^2; cf. Sharp 2004 rear unit 11650 N s/m through a 0.55 linkage (reference/sharp2004.yaml)"}
+
+main_body:
+  mass: {value: 122.8, source: "estimate: 204 kg vehicle (reference/mp3_public.yaml mass_kg.MP3_250, 'weighs 450 pounds', wet/dry unclear) minus the wheels, rear unit and front assemblies listed here (81.2 kg): frame, central tube, bodywork, fuel, battery, tilt-lock hydraulics"}
+  com: {value: [0.74, 0.50], source: "estimate: chosen so that the kerb vehicle is close to 50/50 (front-heavy tilting front; Tricity 125 and Niken are reported 50/50, reference/mp3_public.yaml) and the laden front share is 0.46"}
+  inertia: {value: {ixx: 8.5, iyy: 19.0, izz: 14.0, ixz: -1.0}, source: "estimate: Sharp 2004 main frame (165 kg: 11.1 / 22.0 / 15.0, reference/sharp2004.yaml bodies.main_frame) scaled by mass (0.74), pitch and yaw raised for the long scooter body; ixz < 0 for the high front cowl"}
+
+rider:
+  mass: {value: 75.0, source: "estimate: 75 kg rider (common design rider; Cossalter Table 7.2 has 75 kg = 270 - 195, reference/cossalter.yaml masses_kg)"}
+  com: {value: [0.50, 1.00], source: "estimate: seated upright scooter rider; seat ~0.78 m high, rider mass centre ~0.22 m above the seat, 0.5 m ahead of the rear axle"}
+  inertia: {value: {ixx: 4.8, iyy: 4.5, izz: 1.6, ixz: 0.4}, source: "estimate: seated rider about its own centre: Sharp 2004 upper body (33.7 kg: 1.43 / 1.35 / 0.92, reference/sharp2004.yaml) plus ~41 kg legs and pelvis 0.15 m lower, parallel-axis combined; ixz > 0 for legs forward-low, head up-rear (z-up axes)"}
+
+steering:
+  caster: {value: 0.4537856, source: "estimate: 26 deg, between Cossalter's sport tourer 26.8 deg (reference/cossalter.yaml) and Sharp 2004's 24 deg (reference/sharp2004.yaml); usual scooter range 25-28 deg. Not public for the MP3 (reference/mp3_public.yaml gaps)"}
+  trail: {value: 0.085, source: "estimate: scooters with 12-inch wheels have smaller trail than the 0.0965-0.105 m of sport bikes (Sharp 2004, Cossalter); not public for the MP3"}
+  damping: {value: 1.0, source: "estimate: Cossalter Table 7.2 steering damping 1.0 N m s/rad (reference/cossalter.yaml); scooters have no steering damper. Same TOTAL value as scooter_2w, as in the paper's baseline (Figs. 6-7); the paper's Figs. 8-9 use 2x (each of the two steering systems with the two-wheeler's damping): override steering_damping=2x"}
+  handlebar:
+    mass: {value: 6.0, source: "estimate: handlebar with controls, mirrors and the central steering column and its linkage to the two steering tubes"}
+    com: {value: [1.165, 0.82], source: "estimate: close to the central steering axis (axis at x = 1.575 - z tan(caster)), high"}
+    inertia: {value: {ixx: 0.22, iyy: 0.12, izz: 0.16, ixz: 0.03}, source: "estimate: 3 kg bar 0.70 m wide (m L^2/12 = 0.12 about x and z) + 3 kg column along the axis"}
+
+front_wheel:
+  tyre: mp3_front_120_70_12    # reference/mp3_public.yaml tyres.original_2006.front (2 x 120/70-12)
+  radius: {value: 0.2364, source: "estimate: nominal unloaded radius of a 120/70-12 (0.1524 m + 0.70 x 0.120 m); the tyre file mp3_front_120_70_12 is authoritative"}
+  mass: {value: 7.0, source: "estimate: 120/70-12 tyre ~3.4 kg + 12-inch rim ~2.6 kg + 240 mm disc ~1 kg (reference/mp3_public.yaml brakes)"}
+  ixx: {value: 0.095, source: "estimate: diametral ~ iyy/2 + m w^2/12 (w ~0.12 m)"}
+  iyy: {value: 0.17, source: "estimate: tyre 3.4 kg at ~0.195 m (0.13) + rim and disc 3.6 kg at ~0.11 m (0.04); cf. Sharp 2004 front 17-inch 0.484 (reference/sharp2004.yaml), Meijaard benchmark front 0.28 (reference/meijaard2007_benchmark.yaml IFyy)"}
+
+front_suspension:
+  type: lever                  # reference/mp3_public.yaml architecture: each front wheel on its own cantilevered (Vespa-style) lever suspension
+  lever_pivot: {value: [1.60, 0.27], source: "estimate: Vespa-style trailing link, pivot 0.11 m ahead of and 0.034 m above the axle (lever 0.115 m, 17 deg); 0.085 m axle travel = 42 deg of lever rotation"}
+  lever:
+    mass: {value: 1.5, source: "estimate: cast aluminium link with axle"}
+    com: {value: [1.545, 0.253], source: "estimate: half-way between pivot and axle"}
+    inertia: {value: {ixx: 0.00081, iyy: 0.00305, izz: 0.00284, ixz: -0.00068}, source: "estimate: 1.5 kg bar 0.14 m along the pivot-axle line (m L^2/12 = 0.00245, direction 17 deg up forward) + 0.0006 for its section"}
+  steered:
+    mass: {value: 4.0, source: "estimate: inner steering tube ~1.5 kg + hub carrier / lever bracket and brake caliper ~2.5 kg"}
+    com: {value: [1.444, 0.33], source: "estimate: 0.03 m ahead of the tube axis (bracket reaching forward to the lever pivot), below the lower arm"}
+    inertia: {value: {ixx: 0.02654, iyy: 0.035, izz: 0.01546, ixz: 0.00709}, source: "estimate: principal 0.012 about the tube axis, 0.030 normal to it in the x-z plane, 0.035 about y (0.3 m long assembly, m L^2/12), rotated by the caster"}
+  spring:
+    stroke: {value: [-0.025, 0.0, 0.02, 0.04, 0.06], source: "estimate: axle travel from 0.025 m extension (top-out) to 0.06 m bump; total 0.085 m (reference/mp3_public.yaml suspension_travel_m.front, bikespecs 2008, converted)"}
+    force: {value: [395.0, 530.0, 638.0, 768.0, 938.0], source: "estimate: one side; 530 N at stroke 0 = static front load per wheel 631 N minus wheel and lever weight (lever moment balance); 5.4 kN/m rising to 8.5 kN/m at the axle (~1.6 Hz for ~53 kg sprung mass per side)"}
+  damping: {value: 330.0, source: "estimate: ~0.3 of critical at the axle (2 x 0.3 x sqrt(5.4 kN/m x 53 kg) = 320 N s/m), one side"}
+
+four_link:
+  tube_offset: {value: 0.08, source: "estimate: wheel mid-plane outboard of its steering tube by half a 120 mm tyre + 0.02 m hub-carrier clearance (single-sided hub; reference/mp3_public.yaml architecture); tube axes at y = +-0.13 m"}
+  upper_arm:
+    mass: {value: 2.6, source: "estimate: pair of cast-aluminium arms (front and rear plates) ~1.3 kg each (reference/mp3_public.yaml: four cast-aluminium arms)"}
+    pivot: {value: [1.302, 0.56], source: "estimate: on the central frame tube (steering axis), 0.56 m high"}
+    inertia: {value: {ixx: 0.027, iyy: 0.004, izz: 0.027, ixz: 0.0}, source: "estimate: bar 0.34 m along y (m L^2/12 = 0.025) + section; plates 0.08 m apart fore-aft give iyy"}
+  lower_arm:
+    mass: {value: 2.6, source: "estimate: as the upper arm"}
+    pivot: {value: [1.39, 0.38], source: "estimate: on the central frame tube (steering axis), 0.18 m below the upper arm"}
+    inertia: {value: {ixx: 0.027, iyy: 0.004, izz: 0.027, ixz: 0.0}, source: "estimate: as the upper arm"}
+  tube:
+    mass: {value: 1.5, source: "estimate: outer (non-steering) tube joining the arm ends, with its bearings"}
+    com: {value: [1.346, 0.47], source: "estimate: on the tube axis, half-way between the arms"}
+    inertia: {value: {ixx: 0.00702, iyy: 0.0085, izz: 0.00228, ixz: 0.00303}, source: "estimate: tube 0.26 m long (m L^2/12 = 0.0085 normal to its axis, 0.0008 about it), rotated by the caster"}
+
+aero:
+  rho: {value: 1.225, source: "ISA sea-level air density"}
+  cd_area: {value: 0.55, source: "estimate: upright scooter rider behind a screen, wide front; Cossalter's sport tourer 0.467 m^2 (reference/cossalter.yaml aero) raised for the upright posture and the twin-wheel front"}
+  centre_of_pressure: {value: [0.75, 0.85], source: "estimate: high, between the screen and the upright rider; Cossalter 0.35 m height is for a crouched sport-tourer rider"}
