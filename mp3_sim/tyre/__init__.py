@@ -1,0 +1,93 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""The tyre layer: Magic Formula 5.2/6.1/6.2 (``.tir``) and MF-MC motorcycle tyres (YAML).
+
+Quick use (ISO-W axes, SI units, radians; see :mod:`mp3_sim.tyre.base` for the signs)::
+
+    from mp3_sim.tyre import load_tyre
+    tyre = load_tyre('mp3_front_120_70_12')        # bare name -> config/tyres/<name>.*
+    fx, fy, mz, mx, my = tyre.forces(fz, kappa, alpha, gamma, vx)
+    sigma_kappa, sigma_alpha = tyre.relaxation_lengths(fz, vx, gamma)
+    dstate = tyre.slip_state_rhs(state, vsx, vsy, vx, fz, gamma)    # state = [u, v] (m)
+    kappa_t, alpha_t = tyre.transient_slips(state, vx, fz, gamma)
+
+Modules: :mod:`.tir` (reader/writer, units), :mod:`.magic_formula` (MF 5.2/6.x),
+:mod:`.mfmc` (Sharp 2004 motorcycle MF and its YAML format), :mod:`.relaxation` (transient
+state equations), :mod:`.contact` (toroidal contact geometry), :mod:`.fit` (least-squares
+fit of a ``.tir`` to any tyre model). No ROS imports.
+"""
+
+import os
+
+from mp3_sim.errors import InputError
+from mp3_sim.tyre.base import TyreModel
+from mp3_sim.tyre.contact import toroidal_contact
+from mp3_sim.tyre.magic_formula import MagicFormulaTyre
+from mp3_sim.tyre.mfmc import MFMCTyre
+from mp3_sim.tyre.tir import read_tir
+
+__all__ = ['load_tyre', 'resolve_tyre_path', 'tyre_dir', 'list_tyres', 'TyreModel',
+           'MagicFormulaTyre', 'MFMCTyre', 'toroidal_contact']
+
+_EXTENSIONS = ('.tir', '.yaml', '.yml')
+
+
+def tyre_dir():
+    """Return the directory of the shipped tyre files (source tree, else the ament share)."""
+    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    src = os.path.join(here, 'config', 'tyres')
+    if os.path.isdir(src):
+        return src
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return os.path.join(get_package_share_directory('mp3_stability'), 'config', 'tyres')
+    except Exception:  # noqa: BLE001 - no ament index: fall back to the source layout
+        return src
+
+
+def list_tyres():
+    """Return the paths of every shipped tyre file."""
+    d = tyre_dir()
+    if not os.path.isdir(d):
+        return []
+    return sorted(os.path.join(d, f) for f in os.listdir(d) if f.endswith(_EXTENSIONS))
+
+
+def resolve_tyre_path(path_or_name):
+    """Return the file for a path, or for a bare name in config/tyres (with or without suffix)."""
+    name = os.fspath(path_or_name)
+    if os.path.isfile(name):
+        return name
+    d = tyre_dir()
+    candidates = [os.path.join(d, name)] + [os.path.join(d, name + e) for e in _EXTENSIONS]
+    for c in candidates:
+        if os.path.isfile(c):
+            return c
+    known = ', '.join(os.path.splitext(os.path.basename(p))[0] for p in list_tyres())
+    raise InputError(f'no such tyre file (shipped tyres: {known})', name)
+
+
+def load_tyre(path_or_name, side=None):
+    """Load a tyre file and return its :class:`TyreModel`.
+
+    ``path_or_name`` is a path, or a bare name resolved in ``config/tyres/``. ``.tir`` files
+    give a :class:`MagicFormulaTyre` (FITTYP 5.2/6.1/6.2), YAML files an :class:`MFMCTyre`.
+    ``side`` ('left'/'right') mounts the tyre on that side; it is mirrored when the file's
+    TYRESIDE is the other one. Bad files raise :class:`mp3_sim.errors.InputError`.
+    """
+    path = resolve_tyre_path(path_or_name)
+    name = os.path.splitext(os.path.basename(path))[0]
+    if path.endswith('.tir'):
+        tyre = MagicFormulaTyre(read_tir(path), name=name)
+    elif path.endswith(('.yaml', '.yml')):
+        tyre = MFMCTyre.from_file(path, name=name)
+    else:
+        with open(path, encoding='utf-8', errors='replace') as fh:
+            head = fh.read(2000)
+        if '[MODEL]' in head.upper() or '[MDI_HEADER]' in head.upper():
+            tyre = MagicFormulaTyre(read_tir(path), name=name)
+        else:
+            tyre = MFMCTyre.from_file(path, name=name)
+    if side is not None:
+        tyre.mirror(side)
+    return tyre

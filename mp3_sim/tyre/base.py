@@ -1,0 +1,192 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""The tyre model interface every tyre of the simulator implements (ISO-W axes, SI units).
+
+Axes and signs (ISO 8855 / TYDEX W, DESIGN.md §4):
+
+* contact-point axes: x along the wheel heading (intersection of wheel plane and ground),
+  z up (ground normal), y to the left;
+* ``kappa`` longitudinal slip, ``kappa = -V_sx / |V_x|`` (> 0 driving, < 0 braking);
+* ``alpha`` slip angle, ``tan(alpha) = V_sy / |V_x|`` (ISO 8855): a positive slip angle
+  (contact moving to the left) gives a **negative** Fy, so the cornering stiffness
+  ``dFy/dalpha`` is negative;
+* ``gamma`` inclination (camber) angle: rotation of the wheel about the x axis, positive when
+  the top of the wheel leans to the right (-y); the camber thrust points to the lean side,
+  so positive gamma gives a negative Fy;
+* ``fz`` >= 0 normal load (N); outputs ``fx, fy`` (N) and ``mz`` (aligning moment, positive
+  counter-clockwise seen from above), ``mx`` (overturning), ``my`` (rolling resistance,
+  negative when rolling forward) in N m, about the contact point.
+
+The contact point is the one returned by :func:`mp3_sim.tyre.contact.toroidal_contact` with
+the tyre's ``crown_radius``: for a toroidal (motorcycle) tyre it migrates across the tread by
+``crown_radius * sin(gamma)``, so the lateral offset of the normal load is carried by the
+geometry, not by ``mx``.
+
+Every method works elementwise on floats, NumPy arrays (broadcasting) and CasADi SX/MX (one
+implementation through :mod:`mp3_sim.symbolic`).
+"""
+
+from mp3_sim.symbolic import ops_for
+from mp3_sim.tyre import relaxation
+
+__all__ = ['TyreModel']
+
+
+class TyreModel:
+    """Base class: common attributes, load clamping, mirroring and the transient states.
+
+    Attributes (SI): ``unloaded_radius`` (m), ``crown_radius`` (m, toroid cross-section
+    radius, 0 = thin disc), ``width`` (m), ``radial_stiffness`` (N/m), ``radial_damping``
+    (N s/m), ``fz_nominal`` (N), ``name``, ``path``, ``model`` (``'MF52'``, ``'MF61'``,
+    ``'MF62'`` or ``'MF-MC'``), ``tyreside`` (side the data were measured on) and
+    ``mirrored`` (True when used on the other side: Fy, Mz, Mx and the odd inputs are
+    mirrored), ``transient`` (the file asks for relaxation), ``v_eps`` (m/s, smoothing of
+    |V_x|), ``low_speed_damping`` (N s/m, k0 of :mod:`mp3_sim.tyre.relaxation`), ``v_low``
+    (m/s).
+    """
+
+    model = 'abstract'
+    v_eps = 0.1
+    #: The load is clamped smoothly at FZ_MIN_REL * fz_nominal (width FZ_EPS_REL * fz_nominal).
+    FZ_MIN_REL = 1e-3
+    FZ_EPS_REL = 3e-4
+
+    def __init__(self, *, name, path, unloaded_radius, crown_radius, width, radial_stiffness,
+                 radial_damping, fz_nominal, tyreside='SYMMETRIC', transient=True,
+                 low_speed_damping=None, v_low=1.0):
+        self.name = name
+        self.path = path
+        self.unloaded_radius = float(unloaded_radius)
+        self.crown_radius = float(crown_radius)
+        self.width = float(width)
+        self.radial_stiffness = float(radial_stiffness)
+        self.radial_damping = float(radial_damping)
+        self.fz_nominal = float(fz_nominal)
+        self.tyreside = tyreside
+        self.mirrored = False
+        self.transient = bool(transient)
+        self.v_low = float(v_low)
+        if low_speed_damping is None:
+            # Estimate: the damper that makes the standstill carcass spring (K/sigma) critically
+            # damped for a 100 kg share of mass is about 2 sqrt(k m); a simpler, load-scaled
+            # figure is used here: 0.002 s times the lateral carcass stiffness at Fz0.
+            ca, sa = self._slip_stiffness(self.fz_nominal, 0.0, ops_for(1.0))[1], \
+                self._relaxation(self.fz_nominal, 0.0, 0.0, ops_for(1.0))[1]
+            low_speed_damping = 0.002 * float(ca / sa)
+        self.low_speed_damping = float(low_speed_damping)
+
+    def __repr__(self):
+        return f'<{type(self).__name__} {self.model} {self.name!r}>'
+
+    # --- to be provided by the models (inputs already clamped and mirrored) --------------
+    def _forces(self, fz, kappa, alpha, gamma, vx, ops):
+        raise NotImplementedError
+
+    def _pure(self, fz, kappa, alpha, gamma, ops):
+        raise NotImplementedError
+
+    def _relaxation(self, fz, vx, gamma, ops):
+        raise NotImplementedError
+
+    def _slip_stiffness(self, fz, gamma, ops):
+        raise NotImplementedError
+
+    # --- public interface ----------------------------------------------------------------
+    def mirror(self, side):
+        """Mount the tyre on ``side`` ('left'/'right'); mirrors if the file was measured on
+        the other side (TYRESIDE). Return self."""
+        side = side.upper()
+        ts = str(self.tyreside).upper()
+        self.mirrored = ts in ('LEFT', 'RIGHT') and side in ('LEFT', 'RIGHT') and side != ts
+        return self
+
+    def clamp_load(self, fz, ops=None):
+        """Return the load clamped smoothly at a small positive value (N).
+
+        ``0.5 (fz + f0 + sqrt((fz - f0)^2 + e^2))`` with ``f0 = FZ_MIN_REL * fz_nominal``
+        and ``e = FZ_EPS_REL * fz_nominal``: C-infinity, equal to ``fz`` to a relative
+        1e-7 at working loads, and ``f0`` when the tyre is off the ground.
+        """
+        ops = ops or ops_for(fz)
+        return ops.smooth_max(fz, self.FZ_MIN_REL * self.fz_nominal,
+                              self.FZ_EPS_REL * self.fz_nominal)
+
+    def _odd(self, x):
+        return -x if self.mirrored else x
+
+    def forces(self, fz, kappa, alpha, gamma, vx=10.0):
+        """Return steady-state, combined-slip ``(fx, fy, mz, mx, my)`` (N, N, N m, N m, N m).
+
+        ``fz`` (N) normal load, ``kappa`` (-) longitudinal slip, ``alpha`` (rad, ISO: > 0 gives
+        fy < 0), ``gamma`` (rad, ISO inclination, > 0 = top leaning right), ``vx`` (m/s)
+        forward speed of the contact (used by the speed-dependent terms only). ISO-W axes, see
+        the module docstring.
+        """
+        ops = ops_for(fz, kappa, alpha, gamma, vx)
+        fz = self.clamp_load(fz, ops)
+        fx, fy, mz, mx, my = self._forces(fz, kappa, self._odd(alpha), self._odd(gamma),
+                                          vx, ops)
+        return fx, self._odd(fy), self._odd(mz), self._odd(mx), my
+
+    def pure_forces(self, fz, kappa, alpha, gamma):
+        """Return the pure-slip forces ``(fx0(kappa), fy0(alpha, gamma))`` (N), ISO-W."""
+        ops = ops_for(fz, kappa, alpha, gamma)
+        fz = self.clamp_load(fz, ops)
+        fx0, fy0 = self._pure(fz, kappa, self._odd(alpha), self._odd(gamma), ops)
+        return fx0, self._odd(fy0)
+
+    def relaxation_lengths(self, fz, vx, gamma):
+        """Return ``(sigma_kappa, sigma_alpha)`` (m), the relaxation lengths at this state."""
+        ops = ops_for(fz, vx, gamma)
+        return self._relaxation(self.clamp_load(fz, ops), vx, self._odd(gamma), ops)
+
+    def slip_stiffnesses(self, fz, gamma=0.0):
+        """Return ``(C_kappa, C_alpha)``: |dFx/dkappa| and |dFy/dalpha| at zero slip (N)."""
+        ops = ops_for(fz, gamma)
+        return self._slip_stiffness(self.clamp_load(fz, ops), self._odd(gamma), ops)
+
+    def steady_slips(self, vsx, vsy, vx):
+        """Return the steady-state ``(kappa, alpha)`` from slip velocities (smoothed |V_x|)."""
+        ops = ops_for(vsx, vsy, vx)
+        speed = relaxation.smoothed_speed(vx, self.v_eps, ops)
+        return -vsx / speed, ops.atan(vsy / speed)
+
+    def slip_state_rhs(self, state, vsx, vsy, vx, fz, gamma):
+        """Return d(state)/dt for ``state = [u, v]``, the contact deflections (m).
+
+        ``vsx, vsy`` (m/s) slip velocities of the contact point in ISO-W axes, ``vx`` (m/s)
+        forward speed of the wheel centre along the heading, ``fz`` (N), ``gamma`` (rad).
+        Equations in :mod:`mp3_sim.tyre.relaxation`; well posed at ``vx -> 0``. Returns a
+        NumPy array of shape (2, ...) or a CasADi column.
+        """
+        ops = ops_for(state, vsx, vsy, vx, fz, gamma)
+        sk, sa = self.relaxation_lengths(fz, vx, gamma)
+        du, dv = relaxation.deflection_rhs(state[0], state[1], vsx, vsy, vx, sk, sa,
+                                           self.v_eps, ops)
+        return ops.vec(du, dv)
+
+    def transient_slips(self, state, vx, fz, gamma, vsx=None, vsy=None):
+        """Return ``(kappa_t, alpha_t)``, the slips to feed into :meth:`forces`.
+
+        ``kappa' = u / sigma_kappa``, ``alpha' = atan(v / sigma_alpha)``. If the slip
+        velocities ``vsx, vsy`` are given, the low-speed damping term of
+        :mod:`mp3_sim.tyre.relaxation` is added (recommended whenever the vehicle can
+        approach standstill; it vanishes above ``v_low``).
+        """
+        ops = ops_for(state, vx, fz, gamma, vsx, vsy)
+        sk, sa = self.relaxation_lengths(fz, vx, gamma)
+        kappa, alpha = relaxation.deflection_to_slips(state[0], state[1], sk, sa, ops)
+        if vsx is not None or vsy is not None:
+            ck, cal = self.slip_stiffnesses(fz, gamma)
+            k = relaxation.low_speed_gain(vx, self.low_speed_damping, self.v_low, ops)
+            if vsx is not None:
+                kappa = kappa - k * vsx / ck
+            if vsy is not None:
+                alpha = alpha + k * vsy / cal
+        return kappa, alpha
+
+    def state_for_slips(self, kappa, alpha, fz, vx, gamma):
+        """Return the deflection state ``[u, v]`` (m) in equilibrium with the given slips."""
+        ops = ops_for(kappa, alpha, fz, vx, gamma)
+        sk, sa = self.relaxation_lengths(fz, vx, gamma)
+        return ops.vec(kappa * sk, ops.tan(alpha) * sa)
