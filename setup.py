@@ -23,6 +23,8 @@ def _data_tree(folder):
 # through setup.cfg. The node executables are added here as their modules arrive.
 CONSOLE_SCRIPTS = [
     'mp3-stability = mp3_analysis.cli:main',
+    'replay = mp3_driver.replay_node:main',
+    'rider_input = mp3_driver.rider_input_node:main',
 ]
 
 setup(

@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # Benchmark modules, each with ``run(args)``. Listed as they are written.
-BENCHMARKS = ['bench.bench_codegen']
+BENCHMARKS = ['bench.bench_codegen', 'bench.bench_mcap']
 
 
 def main(argv=None):

@@ -109,12 +109,12 @@ def run(node_class, argv=None, prog=None):
         # Shutting the context down ends the spin loop below; the process then exits 0.
         context.try_shutdown()
 
+    executor = SingleThreadedExecutor(context=context)
     old = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
     node = None
     code = 0
     try:
         node = node_class(context=context)
-        executor = SingleThreadedExecutor(context=context)
         executor.add_node(node)
         while context.ok() and not getattr(node, 'finished', False):
             executor.spin_once(timeout_sec=0.1)
@@ -123,12 +123,20 @@ def run(node_class, argv=None, prog=None):
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        # A signal that lands while the node is being built invalidates the context under
+        # rclpy's feet; that is a requested shutdown, not a failure.
+        if context.ok():
+            raise
     finally:
-        if node is not None:
-            try:
+        try:
+            if node is not None:
                 node.close()
-            finally:
                 node.destroy_node()
+            executor.shutdown()
+        except Exception:
+            if context.ok():
+                raise
         context.try_shutdown()
         for s, h in old.items():
             signal.signal(s, h)

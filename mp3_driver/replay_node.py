@@ -71,7 +71,7 @@ class ReplayNode(Node):
             f'{", looping" if loop else ""})')
 
     def ready(self):
-        """True when every publisher has ``wait_for_subscribers`` subscribers."""
+        """Return True when every publisher has ``wait_for_subscribers`` subscribers."""
         return all(pub.get_subscription_count() >= self.wait_for for pub in self.pubs.values())
 
     def tick(self, now_ns=None):

@@ -115,24 +115,24 @@ class RiderInputNode(Node):
 
     # --- inputs ---------------------------------------------------------------------------
     def on_wrench(self, msg):
-        """Live WrenchStamped: torque.z is the steering torque, force.x the drive force."""
+        """Take a live WrenchStamped: torque.z steering torque, force.x drive force."""
         w = msg.wrench
         self._count(self.core.set_live(w.torque.z, w.force.x, self._now()))
 
     def on_torque(self, msg):
-        """Live steering torque (N m)."""
+        """Take a live steering torque (N m)."""
         self._count(self.core.set_live(torque=msg.data, now=self._now()))
 
     def on_force(self, msg):
-        """Live drive force (N)."""
+        """Take a live drive force (N)."""
         self._count(self.core.set_live(force=msg.data, now=self._now()))
 
     def on_driver_torque(self, msg):
-        """The virtual driver's steering torque (N m), mode ``add``."""
+        """Take the virtual driver's steering torque (N m), mode ``add``."""
         self._count(self.core.set_driver(torque=msg.data, now=self._now()))
 
     def on_driver_force(self, msg):
-        """The virtual driver's drive force (N), mode ``add``."""
+        """Take the virtual driver's drive force (N), mode ``add``."""
         self._count(self.core.set_driver(force=msg.data, now=self._now()))
 
     # --- outputs --------------------------------------------------------------------------

@@ -12,7 +12,7 @@ MS = 1_000_000
 
 @pytest.fixture
 def recording(tmp_path):
-    """An MCAP file: Float64 torque every 10 ms, JointState every 20 ms, one JSON result."""
+    """Write an MCAP file: Float64 torque every 10 ms, JointState every 20 ms, one JSON result."""
     from sensor_msgs.msg import JointState
     from std_msgs.msg import Float64
 
@@ -127,3 +127,19 @@ def test_node_refuses_mistyped_parameter(ros_context, recording):
     with pytest.raises(InputError, match="parameter 'rate'"):
         ReplayNode(context=ros_context, parameter_overrides=[
             Parameter('file', value=recording), Parameter('rate', value=-1.0)])
+
+
+@pytest.mark.ros
+def test_executable_replays_to_the_end_and_exits_0(recording):
+    import os
+    import subprocess
+
+    from ament_index_python.packages import get_package_prefix
+
+    exe = os.path.join(get_package_prefix('mp3_stability'), 'lib', 'mp3_stability', 'replay')
+    res = subprocess.run([exe, '--ros-args', '-p', f'file:={recording}', '-p', 'rate:=20.0',
+                          '-p', 'publish_clock:=true', '-r', '__ns:=/replay_test'],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert 'Traceback' not in res.stderr
+    assert 'replay finished: 60 messages' in res.stderr
