@@ -58,8 +58,10 @@ class RecoveryReport:
                 f'({self.chunks} chunks, {self.attachments} attachments, '
                 f'{self.metadata} metadata)')
         if not self.lost_anything:
-            state = 'the input was complete' if self.had_footer else 'nothing dropped'
-            return f'{kept}; {state}'
+            if self.had_footer:
+                return f'{kept}; the input was complete'
+            return (f'{kept}; nothing in the file dropped (no footer: the writer died, and '
+                    'the chunk it was still filling, at most one, never reached the file)')
         lost = [f'{self.dropped_chunks} incomplete or corrupt chunk(s)'] \
             if self.dropped_chunks else []
         if self.dropped_messages:
