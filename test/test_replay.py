@@ -4,7 +4,7 @@
 
 import pytest
 
-from conftest import spin_until
+from conftest import REPO, spin_until
 from mp3_sim.errors import InputError
 
 MS = 1_000_000
@@ -137,7 +137,9 @@ def test_executable_replays_to_the_end_and_exits_0(recording):
     from ament_index_python.packages import get_package_prefix
 
     exe = os.path.join(get_package_prefix('mp3_stability'), 'lib', 'mp3_stability', 'replay')
-    res = subprocess.run([exe, '--ros-args', '-p', f'file:={recording}', '-p', 'rate:=20.0',
+    params = os.path.join(REPO, 'config', 'ros', 'replay.yaml')
+    res = subprocess.run([exe, '--ros-args', '--params-file', params,
+                          '-p', f'file:={recording}', '-p', 'rate:=20.0',
                           '-p', 'publish_clock:=true', '-r', '__ns:=/replay_test'],
                          capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stderr
