@@ -1,0 +1,115 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Options shared by the analysis sub-commands: vehicle, model variant, speeds, radius, --set."""
+
+import csv
+import json
+import math
+import sys
+
+import numpy as np
+
+from mp3_sim.errors import InputError
+
+
+def parse_speeds(spec):
+    """Parse SPEC: ``a:b:step`` (inclusive of b) or a comma list; m/s, all > 0."""
+    text = str(spec).strip()
+    try:
+        if ':' in text:
+            parts = [float(p) for p in text.split(':')]
+            if len(parts) != 3:
+                raise ValueError
+            a, b, step = parts
+            if step <= 0 or b < a:
+                raise InputError(f'speed spec {spec!r}: need a <= b and step > 0')
+            vals = list(np.arange(a, b + 0.5 * step, step))
+        else:
+            vals = [float(p) for p in text.split(',') if p.strip()]
+    except ValueError:
+        raise InputError(f"speed spec {spec!r}: use 'a:b:step' or a comma list of m/s") from None
+    if not vals or any(not math.isfinite(v) or v <= 0 for v in vals):
+        raise InputError(f'speed spec {spec!r}: speeds must be finite and > 0 m/s')
+    if len(vals) > 100000:
+        raise InputError(f'speed spec {spec!r}: more than 100000 speeds')
+    return [float(v) for v in vals]
+
+
+def parse_radius(text):
+    """Parse a turn radius in m: inf (or absent) = straight, R > 0 left, R < 0 right."""
+    if text is None:
+        return math.inf
+    try:
+        r = float(text)
+    except ValueError:
+        raise InputError(f"radius {text!r}: a number of metres, or 'inf'") from None
+    if math.isnan(r) or (not math.isinf(r) and abs(r) < 1.0):
+        raise InputError(f'radius {text!r}: |R| >= 1 m, or inf for straight running')
+    return abs(r) if math.isinf(r) else r
+
+
+def parse_overrides(items):
+    """``--set key=value`` list -> dict (value kept as text: '2x' scales)."""
+    out = {}
+    for item in items or []:
+        if '=' not in item:
+            raise InputError(f'--set {item!r}: use key=value or key=2x')
+        k, v = item.split('=', 1)
+        out[k.strip()] = v.strip()
+    return out
+
+
+def add_vehicle_args(p, speeds_default='1:50:1', radius=True):
+    """Add VEHICLE, --model, --speeds, --radius, --set and --format."""
+    p.add_argument('vehicle', help='shipped vehicle name (mp3, scooter_2w, ...) or a YAML path')
+    p.add_argument('--model', default='simplified', choices=('full', 'simplified'),
+                   help='model variant (default simplified, as the paper)')
+    p.add_argument('--speeds', default=speeds_default, help="'a:b:step' or comma list, m/s")
+    if radius:
+        p.add_argument('--radius', default=None,
+                       help='turn radius in m (R > 0 left, R < 0 right; inf = straight)')
+    p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                   help='override a vehicle parameter, e.g. steering_damping=2x')
+    p.add_argument('--format', default='csv', choices=('csv', 'json'))
+
+
+def load_model(args):
+    """Load the vehicle (with overrides) and build its model."""
+    from mp3_sim.model import Model
+    from mp3_sim.vehicle_params import load_vehicle
+    vehicle = load_vehicle(args.vehicle, overrides=parse_overrides(args.set))
+    return Model(vehicle, args.model)
+
+
+def progress_printer(label, total):
+    """A progress callback writing to stderr (tqdm when it is a terminal)."""
+    from tqdm import tqdm
+    bar = tqdm(total=total, desc=label, file=sys.stderr, leave=False,
+               disable=not sys.stderr.isatty())
+
+    def step(res):
+        bar.update(1)
+        if not res.converged:
+            tqdm.write(f'warning: trim did not converge at {res.speed:g} m/s '
+                       f'(residual {res.residual:.3g})', file=sys.stderr)
+    step.close = bar.close
+    return step
+
+
+def write_rows(rows, fields, fmt, stream=None):
+    """Write dict rows as CSV (header first) or a JSON list to ``stream`` (stdout)."""
+    stream = stream or sys.stdout
+    if fmt == 'json':
+        json.dump([{k: r[k] for k in fields} for r in rows], stream, indent=1)
+        stream.write('\n')
+        return
+    w = csv.writer(stream, lineterminator='\n')
+    w.writerow(fields)
+    for r in rows:
+        w.writerow([_fmt(r[k]) for k in fields])
+
+
+def _fmt(v):
+    if isinstance(v, float):
+        return repr(v) if math.isfinite(v) else str(v)
+    return v

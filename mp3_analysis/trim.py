@@ -1,0 +1,208 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Direct trim solver: steady straight running and steady turns, by Newton with the exact Jacobian.
+
+A steady state at speed V (of the rear contact P2) on a circle of radius R (R > 0 turns left,
+R < 0 right, R = inf straight) solves
+
+    f(x, z, u) = 0,  g(x, z, u) = 0,  r - V/R = 0,  sqrt(u^2 + v^2) - V = 0
+
+for the state x, the contact loads z and both inputs (steering torque, drive force): the drive
+force balances drag and rolling resistance, the steering torque holds the steer. Newton uses
+the model's exact Jacobian; continuation goes in yaw rate from straight running, then in speed,
+with step halving. Convergence needs both a small step and a small residual (DESIGN.md §3).
+"""
+
+import math
+
+import numpy as np
+
+from mp3_sim.errors import InputError
+
+
+class TrimResult:
+    """One steady state: the state, loads, inputs, residual norm and whether it converged."""
+
+    def __init__(self, model, speed, radius, x, z, u, residual, converged, iterations):
+        """Store the operating point (SI units)."""
+        self.model = model
+        self.speed = speed
+        self.radius = radius
+        self.x, self.z, self.u = x, z, u
+        self.residual = residual
+        self.converged = converged
+        self.iterations = iterations
+
+    def value(self, name):
+        """A state by name, or 0.0 when the model has no such state."""
+        return float(self.x[self.model.index(name)]) if name in self.model.state_names \
+            else 0.0
+
+    @property
+    def yaw_rate(self):
+        """Yaw rate r (rad/s)."""
+        return self.value('r')
+
+    def row(self):
+        """The trim CSV fields (DESIGN.md §6 / issue: trim columns)."""
+        m = self.model
+        pitch = self.value('theta3') if 'theta3' in m.state_names else \
+            float(m.outputs(self.x, self.z, self.u)['q_full'][m.defn.coords_full.index('theta3')])
+        return {'roll_rad': self.value('phi'), 'steer_rad': self.value('delta'),
+                'steering_torque_nm': float(self.u[0]), 'drive_force_n': float(self.u[1]),
+                'pitch_rad': pitch, 'yaw_rate_rps': self.yaw_rate,
+                'residual': float(self.residual)}
+
+
+def _residual(model, x, z, u, speed, radius):
+    f = model.f(x, z, u)
+    g = model.g(x, z, u) if model.nz else np.zeros(0)
+    iu, iv, ir = model.index('u'), model.index('v'), model.index('r')
+    yaw = 0.0 if math.isinf(radius) else speed / radius
+    extra = np.array([x[ir] - yaw, math.hypot(x[iu], x[iv]) - speed])
+    return np.concatenate([f, g / max(model.total_weight(), 1.0), extra])
+
+
+def _jacobian(model, x, z, u, speed):
+    fx, fz, gx, gz, fu, gu = (np.array(a) for a in
+                              model.functions()['lin'](x, z, u, model.p, 1.0))
+    nx, nz = model.nx, model.nz
+    w = max(model.total_weight(), 1.0)
+    iu, iv, ir = model.index('u'), model.index('v'), model.index('r')
+    n = nx + nz + 2
+    jac = np.zeros((n, n))
+    jac[:nx, :nx], jac[:nx, nx:nx + nz], jac[:nx, nx + nz:] = fx, fz, fu
+    if nz:
+        jac[nx:nx + nz, :nx] = gx / w
+        jac[nx:nx + nz, nx:nx + nz] = gz / w
+        jac[nx:nx + nz, nx + nz:] = gu / w
+    jac[nx + nz, ir] = 1.0
+    sp = max(math.hypot(x[iu], x[iv]), 1e-9)
+    jac[nx + nz + 1, iu] = x[iu] / sp
+    jac[nx + nz + 1, iv] = x[iv] / sp
+    return jac
+
+
+def newton(model, speed, radius, x, z, u, tol=1e-9, max_iter=40):
+    """Newton on the steady-state equations from (x, z, u); return a TrimResult."""
+    nx, nz = model.nx, model.nz
+    y = np.concatenate([x, z, u]).astype(float)
+    res = _residual(model, y[:nx], y[nx:nx + nz], y[nx + nz:], speed, radius)
+    for it in range(1, max_iter + 1):
+        jac = _jacobian(model, y[:nx], y[nx:nx + nz], y[nx + nz:], speed)
+        try:
+            step = np.linalg.lstsq(jac, -res, rcond=None)[0]
+        except np.linalg.LinAlgError:
+            break
+        # damped step: accept the largest of 1, 1/2, 1/4... that lowers the residual
+        lam, norm0 = 1.0, np.linalg.norm(res)
+        while lam > 1e-3:
+            trial = y + lam * step
+            res_t = _residual(model, trial[:nx], trial[nx:nx + nz], trial[nx + nz:], speed,
+                              radius)
+            if np.all(np.isfinite(res_t)) and np.linalg.norm(res_t) < max(norm0, 1e-300) * (
+                    1 - 1e-4 * lam) or np.linalg.norm(res_t) < tol:
+                break
+            lam *= 0.5
+        y, res = trial, res_t
+        step_norm = lam * np.max(np.abs(step) / np.maximum(1.0, np.abs(y)))
+        if step_norm < tol and np.max(np.abs(res)) < 1e3 * tol:
+            return TrimResult(model, speed, radius, y[:nx], y[nx:nx + nz], y[nx + nz:],
+                              np.max(np.abs(res)), True, it)
+    return TrimResult(model, speed, radius, y[:nx], y[nx:nx + nz], y[nx + nz:],
+                      np.max(np.abs(res)), False, max_iter)
+
+
+def initial_guess(model, speed):
+    """Upright straight running at ``speed`` with rigid-contact loads and zero inputs."""
+    x = model.straight_state(speed)
+    z = model.solve_z(x) if model.nz else np.zeros(0)
+    return x, z, np.zeros(2)
+
+
+def straight(model, speed, start=None):
+    """Steady straight running at ``speed`` (m/s)."""
+    x, z, u = start if start is not None else initial_guess(model, speed)
+    x = x.copy()
+    x[model.index('u')] = speed
+    return newton(model, speed, math.inf, x, z, u)
+
+
+def sweep(model, speeds, radius=math.inf, progress=None):
+    """Steady states at each speed (list of TrimResult), by continuation.
+
+    Straight running (radius inf) continues in speed. A turn first continues in yaw rate from
+    straight running at the first speed (curvature steps from 0 to 1/R), then in speed; a
+    failed step is halved. A point that does not converge is returned with converged=False
+    and its residual: the sweep goes on from the last good point.
+    """
+    speeds = [float(s) for s in speeds]
+    if not speeds:
+        raise InputError('no speeds given')
+    if radius == 0 or (not math.isinf(radius) and abs(radius) < 1.0):
+        raise InputError(f'radius {radius} m: use |R| >= 1 m, or inf for straight running')
+    out = []
+    first = straight(model, speeds[0])
+    if not first.converged:
+        first = _continue_speed(model, first, 0.5 * speeds[0], speeds[0], math.inf)
+    good = first
+    if not math.isinf(radius):
+        good = _continue_curvature(model, first, speeds[0], radius)
+    for v in speeds:
+        res = _continue_speed(model, good, good.speed, v, radius)
+        out.append(res)
+        if res.converged:
+            good = res
+        if progress:
+            progress(res)
+    return out
+
+
+def _continue_speed(model, start, v0, v1, radius, max_halvings=12):
+    """Walk from the steady state ``start`` at v0 to speed v1 on the same radius."""
+    cur, v = start, v0
+    step = v1 - v0
+    if step == 0:
+        return newton(model, v1, radius, cur.x, cur.z, cur.u)
+    halvings = 0
+    while True:
+        target = v + step if abs(v1 - v) > abs(step) else v1
+        x = cur.x.copy()
+        scale = target / max(v, 1e-9) if v > 0 else 1.0
+        for name in model.defn.w_names:   # rates scale with speed (kinematic similarity)
+            if name in ('u', 'v', 'r') or name.startswith('chi'):
+                x[model.index(name)] *= scale
+        trial = newton(model, target, radius, x, cur.z, cur.u)
+        if trial.converged:
+            cur, v = trial, target
+            if v == v1:
+                return cur
+            step = step * 1.5
+        else:
+            step *= 0.5
+            halvings += 1
+            if halvings > max_halvings:
+                trial.speed = v1
+                return newton(model, v1, radius, cur.x, cur.z, cur.u) if v != v1 else trial
+
+
+def _continue_curvature(model, start, speed, radius, steps=8):
+    """Continuation in yaw rate: curvature from 0 to 1/R at constant speed."""
+    cur = start
+    k_target = 1.0 / radius
+    k, dk = 0.0, k_target / steps
+    halvings = 0
+    while k != k_target:
+        k_next = k + dk if abs(k_target - k) > abs(dk) else k_target
+        r_next = math.inf if k_next == 0 else 1.0 / k_next
+        x = cur.x.copy()
+        x[model.index('r')] = speed * k_next
+        trial = newton(model, speed, r_next, x, cur.z, cur.u)
+        if trial.converged:
+            cur, k = trial, k_next
+        else:
+            dk *= 0.5
+            halvings += 1
+            if halvings > 12:
+                return trial
+    return cur
