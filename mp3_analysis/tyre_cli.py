@@ -1,0 +1,181 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""`mp3-stability tyre FILE ...`: steady-state tyre forces as CSV/JSON, and tyre plots.
+
+One row per combination of the specs (``fz`` outermost, ``vx`` innermost); columns
+``fz, alpha, gamma, kappa, vx, fx, fy, mz, mx, my, sigma_alpha, sigma_kappa`` in SI units and
+radians, ISO-W axes (a positive slip angle gives a negative fy; positive gamma = top of the
+wheel leaning right, camber thrust to the lean side). SPEC is ``a:b:step`` (b included), a
+comma list, or one number. ``--plot DIR`` writes PNGs (Fy-alpha, Fx-kappa, Mz-alpha at
+several loads and cambers, and the friction ellipse).
+"""
+
+import itertools
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+from mp3_sim.errors import InputError
+
+COLUMNS = ('fz', 'alpha', 'gamma', 'kappa', 'vx', 'fx', 'fy', 'mz', 'mx', 'my', 'sigma_alpha',
+           'sigma_kappa')
+_MAX_ROWS = 2_000_000
+
+
+def parse_spec(text, option):
+    """Parse ``a:b:step`` (inclusive), ``x,y,z`` or ``x`` into a list of floats."""
+    text = str(text).strip()
+    bad = InputError(f'bad SPEC {text!r} (expected a:b:step, a comma list or a number)', option)
+    if ':' in text:
+        parts = text.split(':')
+        try:
+            a, b, step = (float(p) for p in parts)
+        except ValueError:
+            raise bad from None
+        if not all(math.isfinite(v) for v in (a, b, step)) or step == 0 or (b - a) * step < 0:
+            raise InputError(f'bad range {text!r}: need a:b:step with step != 0 pointing '
+                             'from a to b', option)
+        n = int(math.floor((b - a) / step + 1e-9)) + 1
+        if n > _MAX_ROWS:
+            raise InputError(f'range {text!r} has {n} points (at most {_MAX_ROWS})', option)
+        return [a + i * step for i in range(n)]
+    try:
+        values = [float(p) for p in text.split(',') if p.strip()]
+    except ValueError:
+        raise bad from None
+    if not values or not all(math.isfinite(v) for v in values):
+        raise InputError(f'bad SPEC {text!r} (expected finite numbers)', option)
+    return values
+
+
+def register(subparsers):
+    """Add the ``tyre`` sub-command."""
+    p = subparsers.add_parser(
+        'tyre', help='tyre forces from a tyre file (CSV/JSON) and tyre plots',
+        description=__doc__.split('\n\n')[0])
+    p.add_argument('file', metavar='FILE',
+                   help='tyre file: a path, or a bare name in config/tyres/')
+    p.add_argument('--fz', metavar='SPEC', help='normal load (N); default: the nominal load')
+    p.add_argument('--alpha', metavar='SPEC', default='0', help='slip angle (rad, ISO)')
+    p.add_argument('--gamma', metavar='SPEC', default='0', help='inclination angle (rad)')
+    p.add_argument('--kappa', metavar='SPEC', default='0', help='longitudinal slip (-)')
+    p.add_argument('--vx', metavar='SPEC', default='10', help='forward speed (m/s)')
+    p.add_argument('--side', choices=('left', 'right'),
+                   help='mounting side (mirrors a file measured on the other side)')
+    p.add_argument('--format', choices=('csv', 'json'), default='csv')
+    p.add_argument('--plot', metavar='DIR', help='write PNG plots to DIR instead of a table')
+    # SPECs may start with a minus sign ('-0.4:0.4:0.1'); let argparse take them as values.
+    p._negative_number_matcher = re.compile(r'^-[0-9.][0-9.,:eE+-]*$')
+    p.set_defaults(func=run)
+
+
+def evaluate(tyre, fz, alpha, gamma, kappa, vx):
+    """Return a dict column -> NumPy array for every combination of the given value lists."""
+    grid = np.array(list(itertools.product(fz, alpha, gamma, kappa, vx)), dtype=float)
+    if len(grid) > _MAX_ROWS:
+        raise InputError(f'{len(grid)} combinations (at most {_MAX_ROWS})', '--fz/--alpha/...')
+    f, a, g, k, v = grid.T
+    fx, fy, mz, mx, my = (np.broadcast_to(np.asarray(x, dtype=float), f.shape)
+                          for x in tyre.forces(f, k, a, g, v))
+    sk, sa = (np.broadcast_to(np.asarray(x, dtype=float), f.shape)
+              for x in tyre.relaxation_lengths(f, v, g))
+    return dict(zip(COLUMNS, (f, a, g, k, v, fx, fy, mz, mx, my, sa, sk)))
+
+
+def run(args):
+    """Run the sub-command; return the exit code."""
+    from mp3_sim.tyre import load_tyre
+
+    tyre = load_tyre(args.file, side=args.side)
+    if args.plot:
+        paths = plot(tyre, args.plot)
+        for path in paths:
+            print(path, file=sys.stderr)
+        return 0
+    fz = parse_spec(args.fz, '--fz') if args.fz is not None else [tyre.fz_nominal]
+    if any(v < 0 for v in fz):
+        raise InputError('normal load must be >= 0 N', '--fz')
+    cols = evaluate(tyre, fz, parse_spec(args.alpha, '--alpha'), parse_spec(args.gamma, '--gamma'),
+                    parse_spec(args.kappa, '--kappa'), parse_spec(args.vx, '--vx'))
+    out = sys.stdout
+    if args.format == 'json':
+        rows = [dict(zip(COLUMNS, (float(cols[c][i]) for c in COLUMNS)))
+                for i in range(len(cols['fz']))]
+        json.dump({'tyre': tyre.name, 'model': tyre.model, 'axes': 'ISO-W',
+                   'units': 'SI, rad', 'rows': rows}, out, indent=1)
+        out.write('\n')
+    else:
+        out.write(','.join(COLUMNS) + '\n')
+        table = np.column_stack([cols[c] for c in COLUMNS])
+        for row in table:
+            out.write(','.join(f'{x:.10g}' for x in row) + '\n')
+    return 0
+
+
+def plot(tyre, out_dir):
+    """Write the tyre's characteristic plots to ``out_dir``; return the PNG paths."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    os.makedirs(out_dir, exist_ok=True)
+    fz0 = tyre.fz_nominal
+    loads = [0.5 * fz0, fz0, 1.5 * fz0]
+    cambers = [0.0, 0.2, 0.4, 0.6]
+    alpha = np.linspace(-0.25, 0.25, 201)
+    kappa = np.linspace(-0.3, 0.3, 201)
+    paths = []
+
+    def save(fig, name):
+        path = os.path.join(out_dir, f'{tyre.name}_{name}.png')
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        paths.append(path)
+
+    for name, ylabel, idx in (('fy_alpha', 'Fy (N)', 1), ('mz_alpha', 'Mz (N m)', 2)):
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+        for fz in loads:
+            axes[0].plot(alpha, tyre.forces(fz + 0 * alpha, 0.0, alpha, 0.0, 10.0)[idx],
+                         label=f'Fz = {fz:.0f} N')
+        for g in cambers:
+            axes[1].plot(alpha, tyre.forces(fz0 + 0 * alpha, 0.0, alpha, g, 10.0)[idx],
+                         label=f'gamma = {g:.1f} rad')
+        axes[0].set_title(f'{tyre.name}: gamma = 0')
+        axes[1].set_title(f'Fz = {fz0:.0f} N')
+        for ax in axes:
+            ax.set_xlabel('alpha (rad, ISO)')
+            ax.set_ylabel(ylabel)
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=8)
+        save(fig, name)
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for fz in loads:
+        ax.plot(kappa, tyre.forces(fz + 0 * kappa, kappa, 0.0, 0.0, 10.0)[0],
+                label=f'Fz = {fz:.0f} N')
+    ax.set_xlabel('kappa (-)')
+    ax.set_ylabel('Fx (N)')
+    ax.set_title(f'{tyre.name}: pure longitudinal slip')
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, 'fx_kappa')
+    fig, ax = plt.subplots(figsize=(5.5, 5.5))
+    for a in (0.0, 0.02, 0.05, 0.1, 0.2):
+        for sgn in (1, -1):
+            fx, fy = tyre.forces(fz0 + 0 * kappa, kappa, sgn * a, 0.0, 10.0)[:2]
+            ax.plot(fy, fx, color='C0' if sgn > 0 else 'C1', lw=1)
+    for k in (0.02, 0.05, 0.1):
+        for sgn in (1, -1):
+            fx, fy = tyre.forces(fz0 + 0 * alpha, sgn * k, alpha, 0.0, 10.0)[:2]
+            ax.plot(fy, fx, color='C2', lw=0.8, ls='--')
+    ax.set_xlabel('Fy (N)')
+    ax.set_ylabel('Fx (N)')
+    ax.set_title(f'friction ellipse, Fz = {fz0:.0f} N')
+    ax.set_aspect('equal')
+    ax.grid(True, alpha=0.3)
+    save(fig, 'friction_ellipse')
+    return paths
