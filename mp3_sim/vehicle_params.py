@@ -445,10 +445,16 @@ _SIZE = re.compile(r'(\d{2,3})_(\d{2})_(?:zr|r|b|d)?(\d{2})', re.IGNORECASE)
 def tyre_file_radius(tyre):
     """Return UNLOADED_RADIUS (m) from ``config/tyres/<tyre>.tir|.yaml``, or None if absent."""
     folder = os.path.join(config_dir(), 'tyres')
+    try:
+        files = {f.lower(): f for f in os.listdir(folder)}
+    except OSError:
+        return None
     for ext in ('.tir', '.yaml', '.yml'):
-        path = os.path.join(folder, tyre + ext)
-        if not os.path.isfile(path):
+        # case-insensitive: 'ZR17' and 'zr17' name the same tyre
+        found = files.get((tyre + ext).lower())
+        if found is None:
             continue
+        path = os.path.join(folder, found)
         try:
             with open(path, encoding='utf-8', errors='replace') as fh:
                 text = fh.read()

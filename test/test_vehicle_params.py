@@ -112,8 +112,8 @@ def test_sport_2004_matches_reference():
     ref = yaml.safe_load(open(os.path.join(REFERENCE, 'sharp2004.yaml'), encoding='utf-8'))
     d = ref['geometry']['derived_by_us']
     assert v.get('front_suspension.type') == 'telescopic'
-    assert v.get('front_wheel.tyre') == 'sharp2004_front_120_70_zr17'
-    assert v.get('rear_wheel.tyre') == 'sharp2004_rear_180_55_zr17'
+    assert v.get('front_wheel.tyre') == 'sharp2004_front_120_70_ZR17'
+    assert v.get('rear_wheel.tyre') == 'sharp2004_rear_180_55_ZR17'
     assert v.total_mass() == pytest.approx(d['total_mass_kg'], abs=0.01)
     assert v.static_front_share() == pytest.approx(d['static_front_load_share'], abs=2e-3)
     assert v.mass_centre()[2] == pytest.approx(d['mass_centre_xz_m'][1], abs=1e-3)

@@ -29,7 +29,7 @@ gravity: {value: 9.81, source: "standard gravity (rounded)"}
 wheelbase: {value: 1.41, source: "reference/sharp2004.yaml geometry.derived_by_us.wheelbase_m (= p6.x; Sharp et al. 2004 via source A)"}
 
 rear_wheel:
-  tyre: sharp2004_rear_180_55_zr17
+  tyre: sharp2004_rear_180_55_ZR17   # file name as committed in config/tyres
   radius: {value: 0.297, source: "reference/sharp2004.yaml geometry.points_xz_m.p7.z (source A); rolling radius 0.297 in source B"}
   mass: {value: 14.7, source: "reference/sharp2004.yaml bodies.rear_wheel (sources A and B agree)"}
   ixx: {value: 0.383, source: "reference/sharp2004.yaml bodies.rear_wheel.Ixx (source A)"}
@@ -69,7 +69,7 @@ steering:
     inertia: {value: {ixx: 1.341, iyy: 1.548, izz: 0.4125, ixz: 0.0}, source: "reference/sharp2004.yaml bodies.upper_fork_steering_body (source A; B has Iyy 1.584; ixz not given: 0)"}
 
 front_wheel:
-  tyre: sharp2004_front_120_70_zr17
+  tyre: sharp2004_front_120_70_ZR17  # file name as committed in config/tyres
   radius: {value: 0.282, source: "reference/sharp2004.yaml geometry.points_xz_m.p6.z (source A); rolling radius 0.282 in source B"}
   mass: {value: 11.9, source: "reference/sharp2004.yaml bodies.front_wheel (source A)"}
   ixx: {value: 0.27, source: "reference/sharp2004.yaml bodies.front_wheel.Ixx (source A)"}
