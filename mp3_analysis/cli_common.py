@@ -82,7 +82,7 @@ def load_model(args):
 
 
 def progress_printer(label, total):
-    """A progress callback writing to stderr (tqdm when it is a terminal)."""
+    """Return a progress callback writing to stderr (tqdm when it is a terminal)."""
     from tqdm import tqdm
     bar = tqdm(total=total, desc=label, file=sys.stderr, leave=False,
                disable=not sys.stderr.isatty())

@@ -34,7 +34,7 @@ class TrimResult:
         self.iterations = iterations
 
     def value(self, name):
-        """A state by name, or 0.0 when the model has no such state."""
+        """Return a state by name, or 0.0 when the model has no such state."""
         return float(self.x[self.model.index(name)]) if name in self.model.state_names \
             else 0.0
 
@@ -44,7 +44,7 @@ class TrimResult:
         return self.value('r')
 
     def row(self):
-        """The trim CSV fields (DESIGN.md §6 / issue: trim columns)."""
+        """Return the trim CSV fields (DESIGN.md §6 / issue: trim columns)."""
         m = self.model
         pitch = self.value('theta3') if 'theta3' in m.state_names else \
             float(m.outputs(self.x, self.z, self.u)['q_full'][m.defn.coords_full.index('theta3')])

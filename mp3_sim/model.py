@@ -68,7 +68,7 @@ class Model:
         return f'{self.architecture}_{self.variant}'
 
     def functions(self):
-        """The numeric functions (compiled on first use, then cached)."""
+        """Return the numeric functions (compiled on first use, then cached)."""
         if self._fun is None:
             d = self.defn
             x = ca.SX.sym('x', self.nx)
@@ -104,7 +104,7 @@ class Model:
         return np.array(self.functions()['g'](x, z, u, self.p, diss)).ravel()
 
     def solve_z(self, x, z0=None, u=(0.0, 0.0), diss=1.0, tol=1e-9, max_iter=20):
-        """Normal loads of the rigid contacts consistent with state ``x`` (Newton)."""
+        """Solve the normal loads of the rigid contacts consistent with state ``x`` (Newton)."""
         if self.nz == 0:
             return np.zeros(0)
         z = np.full(self.nz, self.total_weight() / self.nz) if z0 is None else np.array(z0)

@@ -156,7 +156,7 @@ class _Builder:
         return self.P.key(key)
 
     def xz(self, key, y=0.0):
-        """A point [x, z] of the file as an SX 3-vector (x, y, z)."""
+        """Return a point [x, z] of the file as an SX 3-vector (x, y, z)."""
         return ca.vertcat(self.P.key(key, index=0), y, self.P.key(key, index=1))
 
     def body_params(self, key, y=0.0, mirror=False):
@@ -220,7 +220,7 @@ class _Builder:
 
     # ---- kinematics ------------------------------------------------------------------
     def _kinematics(self):
-        c, sysm, P = self.c, self.sys, self.P
+        c, sysm = self.c, self.sys
         three = self.three
         # Tyres: radii from the tyre files (or the Meijaard file for non-slipping wheels).
         R2 = self.tyre_param('rear', 'unloaded_radius')
@@ -654,7 +654,8 @@ class _Assembled:
         md.f = ca.Function('f', args, [xdot], ['x', 'z', 'u', 'p', 'diss'], ['xdot'])
         md.g = ca.Function('g', args, [galg], ['x', 'z', 'u', 'p', 'diss'], ['res'])
         md.output_names = list(outs)
-        md.outputs = ca.Function('outputs', args, [ca.vertcat(*[ca.vec(v) for v in outs.values()])])
+        md.outputs = ca.Function('outputs', args,
+                                 [ca.vertcat(*[ca.vec(v) for v in outs.values()])])
         md.output_sizes = [ca.vec(v).numel() for v in outs.values()]
         md.spring_keys = [k for k, _ in b.spring_strokes]
         return md
