@@ -68,6 +68,11 @@ def register(subparsers):
                    help='mounting side (mirrors a file measured on the other side)')
     p.add_argument('--format', choices=('csv', 'json'), default='csv')
     p.add_argument('--plot', metavar='DIR', help='write PNG plots to DIR instead of a table')
+    p.add_argument('--fit-tir', metavar='OUT.tir',
+                   help='fit an MF 6.1 .tir to FILE (scipy least squares), write it to OUT.tir '
+                        'and print the fit error (JSON) instead of a table')
+    p.add_argument('--fittyp', type=int, choices=(61, 62), default=61,
+                   help='FITTYP of the fitted file (default 61)')
     # SPECs may start with a minus sign ('-0.4:0.4:0.1'); let argparse take them as values.
     p._negative_number_matcher = re.compile(r'^-[0-9.][0-9.,:eE+-]*$')
     p.set_defaults(func=run)
@@ -91,6 +96,18 @@ def run(args):
     from mp3_sim.tyre import load_tyre
 
     tyre = load_tyre(args.file, side=args.side)
+    if args.fit_tir:
+        from mp3_sim.tyre.fit import fit_tir
+        from mp3_sim.tyre.tir import write_tir
+        tir, report = fit_tir(tyre, fittyp=args.fittyp)
+        try:
+            write_tir(tir, args.fit_tir)
+        except OSError as exc:
+            raise InputError(f'cannot write: {exc.strerror}', args.fit_tir) from None
+        json.dump({'source': tyre.name, 'out': args.fit_tir, 'fit_error': report}, sys.stdout,
+                  indent=1)
+        sys.stdout.write('\n')
+        return 0
     if args.plot:
         paths = plot(tyre, args.plot)
         for path in paths:
@@ -110,7 +127,7 @@ def run(args):
         out.write('\n')
     else:
         out.write(','.join(COLUMNS) + '\n')
-        table = np.column_stack([cols[c] for c in COLUMNS])
+        table = np.column_stack([cols[c] for c in COLUMNS]) + 0.0   # no '-0'
         for row in table:
             out.write(','.join(f'{x:.10g}' for x in row) + '\n')
     return 0
