@@ -67,9 +67,8 @@ class TyreModel:
         self.transient = bool(transient)
         self.v_low = float(v_low)
         if low_speed_damping is None:
-            # Estimate: the damper that makes the standstill carcass spring (K/sigma) critically
-            # damped for a 100 kg share of mass is about 2 sqrt(k m); a simpler, load-scaled
-            # figure is used here: 0.002 s times the lateral carcass stiffness at Fz0.
+            # Estimate when the file gives none: 0.002 s times the lateral carcass stiffness
+            # K/sigma at Fz0 (about 200 N s/m for these tyres), of the order of TNO's DAMP_VLOW.
             ca, sa = self._slip_stiffness(self.fz_nominal, 0.0, ops_for(1.0))[1], \
                 self._relaxation(self.fz_nominal, 0.0, 0.0, ops_for(1.0))[1]
             low_speed_damping = 0.002 * float(ca / sa)
@@ -93,8 +92,11 @@ class TyreModel:
 
     # --- public interface ----------------------------------------------------------------
     def mirror(self, side):
-        """Mount the tyre on ``side`` ('left'/'right'); mirrors if the file was measured on
-        the other side (TYRESIDE). Return self."""
+        """Mount the tyre on ``side`` ('left'/'right'); return self.
+
+        The model is mirrored (Fy, Mz, Mx and the inputs alpha, gamma change sign) when the
+        file's TYRESIDE is the other side; SYMMETRIC files are never mirrored.
+        """
         side = side.upper()
         ts = str(self.tyreside).upper()
         self.mirrored = ts in ('LEFT', 'RIGHT') and side in ('LEFT', 'RIGHT') and side != ts

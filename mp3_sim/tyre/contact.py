@@ -12,8 +12,9 @@ downward is
 
 The crown-circle centre is ``P = C + (R - rho) d``; the lowest point of the crown circle lies
 straight below it, so the contact point is ``(P_x, P_y, 0)`` and the penetration (radial
-deflection of the crown, positive when pressed into the ground) is ``rho - P_z``. The contact
-point therefore migrates across the tread by ``rho sin(gamma)`` towards the lean side, and the
+deflection of the crown, positive when pressed into the ground) is ``rho - P_z``. Compared
+with a thin disc (whose contact lies ``R sin(gamma)`` from the centre, away from the lean side),
+the contact point migrates across the tread by ``rho sin(gamma)`` towards the lean side, and the
 effective height of the centre over the ground is ``(R - rho) cos(gamma) + rho``. ``rho = 0``
 is the thin-disc limit (penetration ``R cos(gamma) - C_z``).
 

@@ -19,7 +19,8 @@ In the model's own frame (Sharp's: slip and camber both give positive force) wit
           By = Kya / (Cy Dy),  Bg = Kyg / (Cg Dy)
     Fy  = Fy0 cos(Cyk atan(Byk k)),   Byk = rBy1 cos(atan(rBy2 (a - rBy3)))
     Fx0 = Dx sin(Cx atan(Bx k - Ex (Bx k - atan Bx k))),  Dx = (pDx1 + pDx2 dfz) Fz,
-          Kxk = Fz (pKx1 + pKx2 dfz) exp(pKx3 dfz),  Ex = (pEx1 + pEx2 dfz + pEx3 dfz^2)(1 - pEx4 sgn k)
+          Kxk = Fz (pKx1 + pKx2 dfz) exp(pKx3 dfz),
+          Ex = (pEx1 + pEx2 dfz + pEx3 dfz^2)(1 - pEx4 sgn k)
     Fx  = Fx0 cos(Cxa atan(Bxa a)),  Bxa = rBx1 cos(atan(rBx2 k))
     Mz  = -t F'y + Mzr   (pneumatic trail t from qBz*, Ct, qDz1-4, qEz*, equivalent slips with
           Kxk/Kya0; residual Mzr = Dr cos(atan(Br a_r,eq)), Dr from qDz8-11, Br = qBz9 + qBz10
