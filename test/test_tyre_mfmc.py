@@ -149,3 +149,18 @@ def test_combined_slip_reduces_force(tyres):
     # at kappa = 0 the combined and pure forces coincide exactly (pure-slip check)
     fx0, fy0 = t.pure_forces(fz, 0.0, 0.05, 0.3)
     assert t.forces(fz, 0.0, 0.05, 0.3)[1] == fy0
+
+
+def test_yaml_round_trip_and_bad_key(tmp_path):
+    from mp3_sim.errors import InputError
+    from mp3_sim.tyre import list_tyres
+    from mp3_sim.tyre.mfmc import read_mfmc, write_mfmc
+    for path in [p for p in list_tyres() if p.endswith('.yaml')]:
+        params, doc = read_mfmc(path)
+        out = tmp_path / 'rt.yaml'
+        write_mfmc(doc, out)
+        assert read_mfmc(out)[0] == params
+    doc['lateral']['pKy1'] = 'abc'
+    write_mfmc(doc, tmp_path / 'bad.yaml')
+    with pytest.raises(InputError, match='lateral.pKy1'):
+        read_mfmc(tmp_path / 'bad.yaml')

@@ -212,3 +212,19 @@ def test_bad_files(tmp_path):
     assert 'LENGTH' in msg
     msg = _bad(tmp_path, MF52.replace('[VERTICAL]', '[VERTICAL'))
     assert 'section' in msg
+
+
+def test_fittyp_62_and_use_mode(tmp_path):
+    src = [p for p in TIRS if 'front' in p][0]
+    text = open(src).read()
+    p62 = tmp_path / 'f62.tir'
+    p62.write_text(re.sub(r'FITTYP\s*=\s*61\.0', 'FITTYP = 62', text))
+    t61, t62 = load_tyre(src), load_tyre(str(p62))
+    assert t61.version == 'MF61' and t62.version == 'MF62'
+    assert t62.forces(900.0, 0.03, 0.05, 0.4) == t61.forces(900.0, 0.03, 0.05, 0.4)
+    p3 = tmp_path / 'u3.tir'
+    p3.write_text(re.sub(r'USE_MODE\s*=\s*14\.0', 'USE_MODE = 3', text))
+    t3 = load_tyre(str(p3))
+    assert not t3.transient
+    fx, fy = t3.forces(900.0, 0.03, 0.05, 0.0)[:2]
+    assert (fx, fy) == t61.pure_forces(900.0, 0.03, 0.05, 0.0)
