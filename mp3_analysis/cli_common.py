@@ -77,8 +77,13 @@ def load_model(args):
     """Load the vehicle (with overrides) and build its model."""
     from mp3_sim.model import Model
     from mp3_sim.vehicle_params import load_vehicle
-    vehicle = load_vehicle(args.vehicle, overrides=parse_overrides(args.set))
-    return Model(vehicle, args.model)
+    parse_overrides(args.set)   # a one-line error for a malformed item, before loading
+    vehicle = load_vehicle(args.vehicle, overrides=list(args.set))
+    # Sweeps and trims are fast on the CasADi virtual machine (a 100-speed sweep is well under
+    # a second); compiling pays off for simulation only. MP3_STABILITY_COMPILE=1 compiles.
+    import os
+    return Model(vehicle, args.model,
+                 compiled=os.environ.get('MP3_STABILITY_COMPILE', '') not in ('', '0'))
 
 
 def progress_printer(label, total):

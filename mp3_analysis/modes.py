@@ -38,26 +38,61 @@ OUT_OF_PLANE = ('roll', 'steer', 'yaw', 'lateral', 'tilt')
 CONSTRAINT_LIMIT = 1e4   # |lambda| above this (1/s) belongs to the stiff non-slip realisation
 
 
+# Left/right pairs of the three-wheeler: their sum moves in the symmetry plane, their
+# difference out of it (differential spin goes with yaw, differential lever travel with tilt).
+PAIRS = (('chi11_dot', 'chi12_dot', 'forward', 'yaw'),
+         ('theta11', 'theta12', 'front_susp', 'tilt'),
+         ('theta11_dot', 'theta12_dot', 'front_susp', 'tilt'),
+         ('left.slip_x', 'right.slip_x', 'tyre_front', 'tyre_front'),
+         ('left.slip_y', 'right.slip_y', 'tyre_front', 'tyre_front'))
+
+
 def content(model, lam, vec):
     """Share (sum 1) of each state group in an eigenvector's displacement amplitudes."""
     names = model.state_names
-    amp = np.abs(vec).astype(float)
     scale = abs(lam) if abs(lam) > 1e-6 else 1.0
     wb = float(model.vehicle.get('wheelbase'))
-    out = {}
     rates = set(model.defn.w_names)
+    amp = {}
     for i, n in enumerate(names):
-        a = amp[i] / scale if n in rates else amp[i]
-        if n == 'v':
-            a /= wb
-        if n == 'u':
-            a /= wb
+        a = vec[i] / scale if n in rates else vec[i]
+        if n in ('u', 'v'):
+            a = a / wb                      # displacement -> angle over the wheelbase
+        elif n.startswith('chi'):
+            a = a * model.wheel_radius('rear' if n.startswith('chi2') else 'front') / wb
+        amp[n] = a
+    # When the vehicle leans on level ground the four-link follows beta = -k phi (k = 1 when
+    # the wheel planes contain the tube axes and the arm axis is along x; in general
+    # k = (1 + tube_offset/b) / cos(caster), b the arm half-length). Tilt is measured from
+    # that kinematic lean, so a leaning mode is not mistaken for a tilt mode.
+    if 'beta' in amp:
+        k = _lean_ratio(model.vehicle)
+        for arm, roll in (('beta', 'phi'), ('beta_dot', 'phi_dot')):
+            amp[arm] = amp[arm] + k * amp[roll]
+    out = {}
+
+    def put(group, a):
+        out[group] = out.get(group, 0.0) + abs(a) ** 2
+    for left, right, sym, anti in PAIRS:
+        if left in amp and right in amp:
+            al, ar = amp.pop(left), amp.pop(right)
+            put(sym, (al + ar) / np.sqrt(2))
+            put(anti, (al - ar) / np.sqrt(2))
+    for n, a in amp.items():
         group = next((g for g, members in GROUPS.items() if n in members), None)
         if group is None:
             group = 'tyre_' + n.split('.')[0] if '.' in n else 'other'
-        out[group] = out.get(group, 0.0) + a * a
+        put(group, a)
     tot = sum(out.values()) or 1.0
     return {k: v / tot for k, v in out.items()}
+
+
+def _lean_ratio(vehicle):
+    """-d(beta)/d(phi) at upright for both front wheels on the ground (small angles)."""
+    track = float(vehicle.get('track'))
+    toff = float(vehicle.get('four_link.tube_offset'))
+    half = track / 2 - toff
+    return (1 + toff / half) / math.cos(float(vehicle.get('steering.caster')))
 
 
 def label(model, lam, vec):
@@ -77,12 +112,18 @@ def label(model, lam, vec):
                         ('front_susp', 'front_hop')):
             if c.get(g, 0) == max(c.get(k, 0) for k in ('bounce', 'pitch', 'front_susp')):
                 return name
-    if c.get('tilt', 0) > 0.5:
+    # Lever travel and arm tilt join weave and wobble at speed; only a mode made mostly of
+    # them is the four-link's own.
+    if c.get('tilt', 0) > 0.6:
         return 'front_tilt'
     steer, roll = c.get('steer', 0), c.get('roll', 0)
     if abs(lam.imag) > 1e-9:
         if freq > 4.0 and steer >= roll:
             return 'wobble'
+        # a slow, stable, almost pure roll oscillation is capsize that has met another real
+        # root (tyre-relaxation machines at speed), not weave
+        if roll > 0.9 and freq < 1.5 and lam.real < 0:
+            return 'capsize'
         return 'weave'
     if steer > roll:
         return 'castering'

@@ -223,8 +223,12 @@ class _Builder:
         c, sysm = self.c, self.sys
         three = self.three
         # Tyres: radii from the tyre files (or the Meijaard file for non-slipping wheels).
-        R2 = self.tyre_param('rear', 'unloaded_radius')
-        R1 = self.tyre_param('front', 'unloaded_radius')
+        # The vehicle file's wheel radius (its geometry is built around it) wins over the
+        # tyre file's unloaded radius; the loader warns when they differ.
+        R2 = (self.k('rear_wheel.radius') if _has(self.v, 'rear_wheel.radius')
+              else self.tyre_param('rear', 'unloaded_radius'))
+        R1 = (self.k('front_wheel.radius') if _has(self.v, 'front_wheel.radius')
+              else self.tyre_param('front', 'unloaded_radius'))
         rc2 = 0 if self.rigid else self.tyre_param('rear', 'crown_radius')
         rc1 = 0 if self.rigid else self.tyre_param('front', 'crown_radius')
         self.R2, self.R1, self.rc1, self.rc2 = R2, R1, rc1, rc2
@@ -317,7 +321,9 @@ class _Builder:
 
         def sp(p):
             return steer_point(p - off, shift) + self.body_point_offset(off)
-        bp = self.body_params('front_suspension.steered', y=y_tube)
+        # Steered parts, lever and wheel of a front assembly lie in its wheel plane
+        # (config/vehicles/SCHEMA.md); only the outer tube sits on the tube axis.
+        bp = self.body_params('front_suspension.steered', y=y_wheel)
         if bp is not None:
             sysm.add_body(Body(f'steered_{side}', bp[0], sp(bp[1]), r_steer, bp[2]))
         c1_ref = ca.vertcat(wb, y_wheel, R1)
@@ -330,19 +336,19 @@ class _Builder:
             slide = c[lever_c] * es_now
             r_wheel = r_steer
             centre = sp(c1_ref) + slide
-            lb = self.body_params('front_suspension.lever', y=y_tube)
+            lb = self.body_params('front_suspension.lever', y=y_wheel)
             if lb is not None:
                 sysm.add_body(Body(f'slider_{side}', lb[0], sp(lb[1]) + slide, r_steer, lb[2]))
             stroke = c[lever_c]
         elif stype == 'lever':
-            l_ref = self.xz('front_suspension.lever_pivot', y_tube)
+            l_ref = self.xz('front_suspension.lever_pivot', y_wheel)
             r_wheel = r_steer @ rot_y(c[lever_c])
             l_now = sp(l_ref)
 
             def lp(p):
                 return l_now + r_wheel @ (p - l_ref)
             centre = lp(c1_ref)
-            lb = self.body_params('front_suspension.lever', y=y_tube)
+            lb = self.body_params('front_suspension.lever', y=y_wheel)
             if lb is not None:
                 sysm.add_body(Body(f'lever_{side}', lb[0], lp(lb[1]), r_wheel, lb[2]))
             d = c1_ref - l_ref
