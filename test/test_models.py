@@ -25,7 +25,7 @@ def vehicle(request):
 
 
 def _symmetric_tyres(vehicle):
-    """The vehicle's tyres with the one asymmetric MF-MC term of Sharp 2004 set to zero.
+    """Return the vehicle's tyres with the one asymmetric MF-MC term of Sharp 2004 set to zero.
 
     rBy3 shifts the combined-slip weighting of Fy in slip angle, so a tyre with rBy3 != 0 is
     not its own mirror image (neither is a vehicle on it); exact mirror checks need rBy3 = 0.
