@@ -115,6 +115,7 @@ def write_rows(rows, fields, fmt, stream=None):
 
 
 def _fmt(v):
-    if isinstance(v, float):
+    if isinstance(v, (float, np.floating)):
+        v = float(v)
         return repr(v) if math.isfinite(v) else str(v)
     return v

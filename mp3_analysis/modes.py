@@ -208,5 +208,5 @@ def critical_speeds(speeds, real_parts_by_mode):
                 v = brentq(func, speeds[i], speeds[i + 1], xtol=1e-10, rtol=1e-12)
             except ValueError:
                 v = speeds[i] - a * (speeds[i + 1] - speeds[i]) / (b - a)
-            out.append((mode, v, 'destabilising' if b > a else 'stabilising'))
+            out.append((mode, float(v), 'destabilising' if b > a else 'stabilising'))
     return sorted(out, key=lambda t: t[1])
