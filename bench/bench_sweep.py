@@ -1,0 +1,24 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Eigen sweeps: 100 speeds of trim + exact Jacobian + eigenvalues (CasADi virtual machine)."""
+
+import numpy as np
+
+from bench.harness import measure, report
+from mp3_analysis.stability import EigenSweep
+from mp3_sim.model import Model
+from mp3_sim.vehicle_params import load_vehicle
+
+
+def run(args):
+    # A 100 m turn has no steady state past ~33 m/s within the 40 deg lean limit
+    # (atan(v^2/gR)), so the turning sweep stops at 30 m/s.
+    for name, variant, radius, top in (('mp3', 'full', np.inf, 50.0),
+                                       ('mp3', 'simplified', np.inf, 50.0),
+                                       ('mp3', 'simplified', 100.0, 30.0)):
+        speeds = np.linspace(1.0, top, 100)
+        model = Model(load_vehicle(name), variant, compiled=False)
+        med, spread, _ = measure(lambda: EigenSweep(model, speeds, radius),
+                                 repeat=max(3, args.repeat // 2), min_time=0.0)
+        where = 'straight' if np.isinf(radius) else f'R={radius:g} m'
+        report(f'{name} {variant} {where}, 100 speeds', med, spread)
