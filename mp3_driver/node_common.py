@@ -105,9 +105,12 @@ def run(node_class, argv=None, prog=None):
     context = Context()
     rclpy.init(args=argv, context=context, signal_handler_options=SignalHandlerOptions.NO)
 
+    stop_requested = []
+
     def stop(_signum, _frame):
-        # Shutting the context down ends the spin loop below; the process then exits 0.
-        context.try_shutdown()
+        # Only set a flag: a handler that shut the context down itself could re-enter one of
+        # rclpy's non-reentrant locks held by the interrupted code and hang the process.
+        stop_requested.append(True)
 
     executor = SingleThreadedExecutor(context=context)
     old = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
@@ -116,7 +119,8 @@ def run(node_class, argv=None, prog=None):
     try:
         node = node_class(context=context)
         executor.add_node(node)
-        while context.ok() and not getattr(node, 'finished', False):
+        while (not stop_requested and context.ok()
+               and not getattr(node, 'finished', False)):
             executor.spin_once(timeout_sec=0.1)
     except InputError as exc:
         print(f'{prog}: error: {exc}', file=sys.stderr)
