@@ -26,11 +26,16 @@ def register(sub):
     p.set_defaults(func=run_trim)
 
 
-def _sweep(args):
-    from mp3_analysis.stability import EigenSweep
+def _setup(args):
+    """Parse speeds and radius (one-line errors first), then load the model."""
     speeds = parse_speeds(args.speeds)
     radius = parse_radius(args.radius)
-    model = load_model(args)
+    return speeds, radius, load_model(args)
+
+
+def _sweep(args):
+    from mp3_analysis.stability import EigenSweep
+    speeds, radius, model = _setup(args)
     bar = progress_printer(f'{args.vehicle} {args.model}', len(speeds))
     try:
         sweep = EigenSweep(model, speeds, radius, progress=bar)
@@ -66,9 +71,7 @@ def run_critical(args):
 def run_trim(args):
     """Print the steady states (roll, steer, inputs, pitch, yaw rate, residual)."""
     from mp3_analysis.trim import sweep as trim_sweep
-    speeds = parse_speeds(args.speeds)
-    radius = parse_radius(args.radius)
-    model = load_model(args)
+    speeds, radius, model = _setup(args)
     bar = progress_printer(f'{args.vehicle} trim', len(speeds))
     try:
         trims = trim_sweep(model, speeds, radius, progress=bar)
