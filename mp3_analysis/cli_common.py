@@ -48,17 +48,6 @@ def parse_radius(text):
     return abs(r) if math.isinf(r) else r
 
 
-def parse_overrides(items):
-    """``--set key=value`` list -> dict (value kept as text: '2x' scales)."""
-    out = {}
-    for item in items or []:
-        if '=' not in item:
-            raise InputError(f'--set {item!r}: use key=value or key=2x')
-        k, v = item.split('=', 1)
-        out[k.strip()] = v.strip()
-    return out
-
-
 def add_vehicle_args(p, speeds_default='1:50:1', radius=True):
     """Add VEHICLE, --model, --speeds, --radius, --set and --format."""
     p.add_argument('vehicle', help='shipped vehicle name (mp3, scooter_2w, ...) or a YAML path')
@@ -77,7 +66,7 @@ def load_model(args):
     """Load the vehicle (with overrides) and build its model."""
     from mp3_sim.model import Model
     from mp3_sim.vehicle_params import load_vehicle
-    parse_overrides(args.set)   # a one-line error for a malformed item, before loading
+    # the loader checks each 'key=value' / 'key=2x' item and names a bad one
     vehicle = load_vehicle(args.vehicle, overrides=list(args.set))
     # Sweeps and trims are fast on the CasADi virtual machine (a 100-speed sweep is well under
     # a second); compiling pays off for simulation only. MP3_STABILITY_COMPILE=1 compiles.

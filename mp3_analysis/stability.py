@@ -13,7 +13,7 @@ from collections import Counter
 import numpy as np
 
 from mp3_analysis import modes as modal
-from mp3_analysis.trim import newton, sweep as trim_sweep
+from mp3_analysis.trim import newton, scale_rates, sweep as trim_sweep
 
 MAIN_MODES = ('capsize', 'weave', 'wobble', 'castering')
 
@@ -65,9 +65,8 @@ class EigenSweep:
             for k, tr in enumerate(self.tracks):
                 lam = self.per_speed[i][tr[i]][0]
                 lab = self.track_labels[k]
-                if lam.imag < -1e-9 or (lab == 'constraint' and not include_constraint):
-                    continue
-                if self.per_speed[i][tr[i]][1] == 'constraint' and not include_constraint:
+                constraint = 'constraint' in (lab, self.per_speed[i][tr[i]][1])
+                if lam.imag < -1e-9 or (constraint and not include_constraint):
                     continue
                 wn = abs(lam)
                 out.append({'speed_mps': float(t.speed), 'mode': lab,
@@ -108,10 +107,7 @@ class EigenSweep:
             t0 = self.trims[i]
             w = (v - speeds[i]) / (speeds[i + 1] - speeds[i])
             guess = (1 - w) * series[i] + w * series[i + 1]
-            x = t0.x.copy()
-            for n in model.defn.w_names:
-                if n in ('u', 'v', 'r') or n.startswith('chi'):
-                    x[model.index(n)] *= v / max(t0.speed, 1e-9)
+            x = scale_rates(model, t0.x, v / max(t0.speed, 1e-9))
             t = newton(model, v, radius, x, t0.z, t0.u)
             a, _ = model.linearize(t.x, t.z, t.u)
             # Only modes of the same kind compete: near capsize's zero crossing the

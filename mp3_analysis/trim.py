@@ -113,6 +113,19 @@ def newton(model, speed, radius, x, z, u, tol=1e-9, max_iter=40):
                       np.max(np.abs(res)), False, max_iter)
 
 
+def scale_rates(model, x, factor):
+    """Copy of ``x`` with u, v, r and the spin rates scaled by ``factor``.
+
+    A guess for a neighbouring speed: at fixed path and lean the kinematic rates grow with
+    speed (kinematic similarity).
+    """
+    x = x.copy()
+    for name in model.defn.w_names:
+        if name in ('u', 'v', 'r') or name.startswith('chi'):
+            x[model.index(name)] *= factor
+    return x
+
+
 def initial_guess(model, speed):
     """Upright straight running at ``speed`` with rigid-contact loads and zero inputs."""
     x = model.straight_state(speed)
@@ -167,11 +180,7 @@ def _continue_speed(model, start, v0, v1, radius, max_halvings=12):
     halvings = 0
     while True:
         target = v + step if abs(v1 - v) > abs(step) else v1
-        x = cur.x.copy()
-        scale = target / max(v, 1e-9) if v > 0 else 1.0
-        for name in model.defn.w_names:   # rates scale with speed (kinematic similarity)
-            if name in ('u', 'v', 'r') or name.startswith('chi'):
-                x[model.index(name)] *= scale
+        x = scale_rates(model, cur.x, target / v if v > 0 else 1.0)
         trial = newton(model, target, radius, x, cur.z, cur.u)
         if trial.converged:
             cur, v = trial, target
@@ -182,8 +191,8 @@ def _continue_speed(model, start, v0, v1, radius, max_halvings=12):
             step *= 0.5
             halvings += 1
             if halvings > max_halvings:
-                trial.speed = v1
-                return newton(model, v1, radius, cur.x, cur.z, cur.u) if v != v1 else trial
+                # last try straight from the last good point; reported as not converged
+                return newton(model, v1, radius, cur.x, cur.z, cur.u)
 
 
 def _continue_curvature(model, start, speed, radius, steps=8):

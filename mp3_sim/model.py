@@ -68,30 +68,42 @@ class Model:
         return f'{self.architecture}_{self.variant}'
 
     def functions(self):
-        """Return the numeric functions (compiled on first use, then cached)."""
+        """Return the numeric functions (compiled on first use, then cached).
+
+        They belong to the definition, which every Model of the same structure shares, so a
+        parameter override or a second Model never forms the Jacobians again.
+        """
         if self._fun is None:
-            d = self.defn
-            x = ca.SX.sym('x', self.nx)
-            z = ca.SX.sym('z', self.nz)
-            u = ca.SX.sym('u', 2)
-            p = ca.SX.sym('p', d.param.vector().numel())
-            diss = ca.SX.sym('diss')
-            f = d.f(x, z, u, p, diss)
-            g = d.g(x, z, u, p, diss)
-            args = [x, z, u, p, diss]
-            fun = [
-                ca.Function('f', args, [f]),
-                ca.Function('g', args, [g]),
-                ca.Function('lin', args, [ca.jacobian(f, x), ca.jacobian(f, z),
-                                          ca.jacobian(g, x), ca.jacobian(g, z),
-                                          ca.jacobian(f, u), ca.jacobian(g, u)]),
-                ca.Function('outputs', args, [d.outputs(x, z, u, p, diss)]),
-            ]
             use_c = self._want_compiled is True or (self._want_compiled == 'auto'
                                                     and compiler() is not None)
-            self._fun = compile_functions(f'mp3_{self.name}', fun) if use_c else \
-                {fn.name(): fn for fn in fun}
+            cache = self.defn.numeric_functions
+            if use_c not in cache:
+                cache[use_c] = self._make_functions(use_c)
+            self._fun = cache[use_c]
         return self._fun
+
+    def _make_functions(self, use_c):
+        d = self.defn
+        x = ca.SX.sym('x', self.nx)
+        z = ca.SX.sym('z', self.nz)
+        u = ca.SX.sym('u', 2)
+        p = ca.SX.sym('p', d.param.vector().numel())
+        diss = ca.SX.sym('diss')
+        f = d.f(x, z, u, p, diss)
+        g = d.g(x, z, u, p, diss)
+        args = [x, z, u, p, diss]
+        fun = [
+            ca.Function('f', args, [f]),
+            ca.Function('g', args, [g]),
+            ca.Function('lin', args, [ca.jacobian(f, x), ca.jacobian(f, z),
+                                      ca.jacobian(g, x), ca.jacobian(g, z),
+                                      ca.jacobian(f, u), ca.jacobian(g, u)]),
+            ca.Function('outputs', args, [d.outputs(x, z, u, p, diss)]),
+            # g_z alone, for the Newton solve of the contact loads (called per evaluation)
+            ca.Function('g_z', args, [ca.jacobian(g, z)]),
+        ]
+        return compile_functions(f'mp3_{self.name}', fun) if use_c else \
+            {fn.name(): fn for fn in fun}
 
     # ---- evaluation --------------------------------------------------------------------
     def f(self, x, z=None, u=(0.0, 0.0), diss=1.0):
@@ -108,10 +120,10 @@ class Model:
         if self.nz == 0:
             return np.zeros(0)
         z = np.full(self.nz, self.total_weight() / self.nz) if z0 is None else np.array(z0)
-        lin = self.functions()['lin']
+        g_z = self.functions()['g_z']
         for _ in range(max_iter):
             r = self.g(x, z, u, diss)
-            gz = np.array(lin(x, z, u, self.p, diss)[3])
+            gz = np.array(g_z(x, z, u, self.p, diss))
             dz = np.linalg.solve(gz, -r)
             z = z + dz
             if np.max(np.abs(dz)) < tol * max(1.0, np.max(np.abs(z))):

@@ -320,7 +320,7 @@ class _Builder:
         off = ca.vertcat(0, y_tube, 0)
 
         def sp(p):
-            return steer_point(p - off, shift) + self.body_point_offset(off)
+            return steer_point(p - off, shift) + self.r_body @ off
         # Steered parts, lever and wheel of a front assembly lie in its wheel plane
         # (config/vehicles/SCHEMA.md); only the outer tube sits on the tube axis.
         bp = self.body_params('front_suspension.steered', y=y_wheel)
@@ -368,10 +368,6 @@ class _Builder:
         self.tyre_list.append((side, wheel, centre, R1, rc1, 'front', spin_c))
         if stroke is not None and not self.rigid:
             self._suspension_spring('front_suspension', stroke)
-
-    def body_point_offset(self, off):
-        """Ground-axes displacement of a body-fixed offset vector ``off`` (no translation)."""
-        return self.r_body @ off
 
     # ---- internal forces ---------------------------------------------------------------
     def _table(self, key):
@@ -639,6 +635,7 @@ class _Assembled:
             outs['contact_loads'] = lam
         args = [xsym, zsym, u, p, diss]
         md = ModelDefinition()
+        md.numeric_functions = {}   # filled by mp3_sim.model, per compiled/VM choice
         md.vehicle_name = b.v.name
         md.architecture = b.arch
         md.variant = b.variant
