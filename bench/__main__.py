@@ -7,7 +7,8 @@ import importlib
 import sys
 
 # Benchmark modules, each with ``run(args)``. Listed as they are written.
-BENCHMARKS = ['bench.bench_sweep', 'bench.bench_codegen', 'bench.bench_mcap', 'bench.bench_tyre']
+BENCHMARKS = ['bench.bench_sim', 'bench.bench_sweep', 'bench.bench_codegen', 'bench.bench_mcap',
+              'bench.bench_tyre']
 
 
 def main(argv=None):

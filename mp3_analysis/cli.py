@@ -17,6 +17,7 @@ from mp3_sim.errors import InputError
 # Modules providing sub-commands, in the order of `--help`. A module is listed once it exists.
 SUBCOMMAND_MODULES = [
     'mp3_analysis.eigen_cli',
+    'mp3_analysis.simulate_cli',
     'mp3_analysis.mcap_cli',
     'mp3_analysis.tyre_cli',
 ]

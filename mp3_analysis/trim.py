@@ -126,9 +126,39 @@ def scale_rates(model, x, factor):
     return x
 
 
+SETTLE = ('r2', 'theta2', 'theta3', 'theta1', 'theta11', 'theta12', 'z1')
+
+
+def settle(model, x, iterations=30, tol=1e-10):
+    """Let the in-plane positions sag into static equilibrium (compliant models).
+
+    The upright guess has undeformed tyres, so the front wheels carry no load and the first
+    Newton step of the full trim, linearized at zero load, is far off. A small Newton on the
+    accelerations of the bounce, pitch and suspension coordinates alone (rates and slips
+    held) finds the sag first; its Jacobian block is that of stiff springs, well conditioned.
+    """
+    names = [n for n in SETTLE if n in model.state_names]
+    if not names:
+        return x
+    x = x.copy()
+    pos = [model.index(n) for n in names]
+    acc = [model.index(f'{n}_dot') for n in names]
+    for _ in range(iterations):
+        f = model.f(x)[acc]
+        a, _ = model.linearize(x)
+        step = np.linalg.solve(a[np.ix_(acc, pos)], -f)
+        lam = 1.0
+        while lam > 1e-3 and np.max(np.abs(lam * step)) > 0.05:   # at most 5 cm / 0.05 rad
+            lam *= 0.5
+        x[pos] += lam * step
+        if np.max(np.abs(lam * step)) < tol:
+            break
+    return x
+
+
 def initial_guess(model, speed):
-    """Upright straight running at ``speed`` with rigid-contact loads and zero inputs."""
-    x = model.straight_state(speed)
+    """Upright straight running at ``speed``, sagged into static equilibrium, zero inputs."""
+    x = settle(model, model.straight_state(speed))
     z = model.solve_z(x) if model.nz else np.zeros(0)
     return x, z, np.zeros(2)
 

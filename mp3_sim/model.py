@@ -160,6 +160,31 @@ class Model:
             i += size
         return out
 
+    def energy(self, x, z=None, u=(0.0, 0.0)):
+        """Total mechanical energy (J): kinetic + gravity + suspension springs + radial tyres.
+
+        The spring energies integrate the same tabulated curves the model uses
+        (:func:`mp3_sim.spring.spring_energy`); a radial tyre stores the integral of its
+        smoothed force law from zero penetration. Constant for the full models with
+        dissipation switched off (``diss=0``): the conservation check of the equations.
+        """
+        from mp3_sim.spring import spring_energy
+        from mp3_sim.vehicle_model import CONTACT_EPS
+        out = self.outputs(x, z, u)
+        e = float(out['kinetic_energy'] + out['gravity_energy'])
+        for name, val in out.items():
+            if name.startswith('stroke'):
+                key = name.split('.', 1)[1]
+                table = self.vehicle.get(f'{key}.spring')
+                e += spring_energy(float(val), table['stroke'], table['force'])
+        if self.variant == 'full':
+            for i, lab in enumerate(self.defn.tyre_labels):
+                which = 'rear' if lab == 'rear' else 'front'
+                k = float(self.tyres[which].radial_stiffness)
+                pen = float(out[f'penetration{i}'])
+                e += _smooth_spring_energy(k, pen, CONTACT_EPS)
+        return e
+
     # ---- helpers ---------------------------------------------------------------------
     def index(self, name):
         """Index of a state by name (e.g. 'phi', 'u', 'delta_dot')."""
@@ -174,7 +199,13 @@ class Model:
         return float(self.vehicle.total_mass() * self.vehicle.get('gravity'))
 
     def wheel_radius(self, which):
-        """Unloaded radius (m) of the 'rear' or 'front' tyre."""
+        """Unloaded radius (m) of the 'rear' or 'front' wheel, as the model uses it.
+
+        The vehicle file's radius wins over the tyre file's (as in the model's geometry).
+        """
+        key = f'{which}_wheel.radius'
+        if self.vehicle.has(key):
+            return float(self.vehicle.get(key))
         return float(self.tyres[which].unloaded_radius)
 
     def straight_state(self, speed):
@@ -189,3 +220,11 @@ class Model:
         if 'r2' in self.state_names:
             x[self.index('r2')] = self.wheel_radius('rear')
         return x
+
+
+def _smooth_spring_energy(k, pen, eps):
+    """Integral from 0 to ``pen`` of 0.5 (k s + sqrt((k s)^2 + eps^2)) ds (J)."""
+    a = k * pen
+    return 0.5 * (0.5 * k * pen ** 2
+                  + (0.5 * a * np.sqrt(a * a + eps * eps)
+                     + 0.5 * eps * eps * np.arcsinh(a / eps)) / k)

@@ -43,6 +43,8 @@ NAMES_2W = ['x', 'y', 'psi', 'r2', 'phi', 'theta2', 'theta3', 'delta', 'theta1',
 # Coordinates that never enter the equations (planar position, heading, wheel spin angles).
 IGNORABLE = ('x', 'y', 'psi', 'chi2', 'chi1', 'chi11', 'chi12')
 EZ = ca.DM([0, 0, 1])
+# Width (N) over which a radial tyre force is rounded off at lift-off (smooth max(F, 0)).
+CONTACT_EPS = 0.1
 EY = ca.DM([0, 1, 0])
 
 
@@ -472,8 +474,8 @@ class _Builder:
                 kz = self.tyre_param(which, 'radial_stiffness')
                 cz = self.tyre_param(which, 'radial_damping')
                 pdot = ca.jtimes(pen, q, qd)
-                fz_el = smooth_pos(kz * pen, 0.1)
-                fz = smooth_pos(kz * pen + cz * pdot, 0.1)
+                fz_el = smooth_pos(kz * pen, CONTACT_EPS)
+                fz = smooth_pos(kz * pen + cz * pdot, CONTACT_EPS)
                 # The normal load acts through the penetration's gradient (envelope theorem),
                 # so the radial spring is exactly conservative.
                 normal_cons += -grad_pen * fz_el
@@ -624,6 +626,7 @@ class _Assembled:
         v_grav = sub(sysm.potential)
         pen_s = sub(b.pen)
         outs['kinetic_energy'] = t_kin
+        outs['mass_matrix'] = mass_s      # B(q) of eq. 4, full coordinates (column-major)
         outs['gravity_energy'] = v_grav
         for i in range(pen_s.numel()):
             outs[f'penetration{i}'] = pen_s[i]

@@ -50,6 +50,14 @@ class TyreModel:
     #: The load is clamped smoothly at FZ_MIN_REL * fz_nominal (width FZ_EPS_REL * fz_nominal).
     FZ_MIN_REL = 1e-3
     FZ_EPS_REL = 3e-4
+    #: Relaxation lengths are floored smoothly at SIGMA_MIN (m, width SIGMA_EPS). Sharp's and
+    #: the carcass laws shrink sigma with the load, so a wheel that lifts off would get
+    #: sigma -> 0 and a relaxation rate |V|/sigma without bound: a stiff, RK4-unstable state
+    #: for a tyre that carries no force. 3 cm keeps |V|/sigma <= 1700 1/s at 50 m/s (RK4 at
+    #: 1 ms needs < 2800) and is below every working-load value of the shipped tyres
+    #: (0.13-0.22 m at nominal load).
+    SIGMA_MIN = 0.03
+    SIGMA_EPS = 1e-4
 
     def __init__(self, *, name, path, unloaded_radius, crown_radius, width, radial_stiffness,
                  radial_damping, fz_nominal, tyreside='SYMMETRIC', transient=True,
@@ -140,7 +148,9 @@ class TyreModel:
     def relaxation_lengths(self, fz, vx, gamma):
         """Return ``(sigma_kappa, sigma_alpha)`` (m), the relaxation lengths at this state."""
         ops = ops_for(fz, vx, gamma)
-        return self._relaxation(self.clamp_load(fz, ops), vx, self._odd(gamma), ops)
+        sk, sa = self._relaxation(self.clamp_load(fz, ops), vx, self._odd(gamma), ops)
+        return (ops.smooth_max(sk, self.SIGMA_MIN, self.SIGMA_EPS),
+                ops.smooth_max(sa, self.SIGMA_MIN, self.SIGMA_EPS))
 
     def slip_stiffnesses(self, fz, gamma=0.0):
         """Return ``(C_kappa, C_alpha)``: |dFx/dkappa| and |dFy/dalpha| at zero slip (N)."""

@@ -1,0 +1,43 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Full 14-DOF three-wheeler: per-call cost of f and its Jacobian, and the RK4 real-time factor.
+
+The first run compiles (cold compile time printed); later runs hit the cache.
+"""
+
+import time
+
+import numpy as np
+
+from bench.harness import measure, report
+from mp3_analysis.trim import straight
+from mp3_sim.integrators import Layout, RK4
+from mp3_sim.model import Model
+from mp3_sim.vehicle_params import load_vehicle
+
+
+def run(args):
+    vehicle = load_vehicle('mp3')
+    for compiled in (False, True):
+        label = 'compiled C' if compiled else 'virtual machine'
+        model = Model(vehicle, 'full', compiled=compiled)
+        t0 = time.perf_counter()
+        fun = model.functions()
+        report(f'mp3 full: build + compile f/lin/outputs ({label})',
+               time.perf_counter() - t0)
+        trim = straight(model, 20.0)
+        x, z, u = trim.x, trim.z, trim.u
+        med, spread, _ = measure(lambda: fun['f'](x, z, u, model.p, 1.0), repeat=args.repeat)
+        report(f'mp3 full: f(x, u) per call ({label})', med, spread)
+        med, spread, _ = measure(lambda: fun['lin'](x, z, u, model.p, 1.0), repeat=args.repeat)
+        report(f'mp3 full: exact Jacobians per call ({label})', med, spread)
+        t0 = time.perf_counter()
+        integ = RK4(model, chunk=1000, compiled=compiled)
+        report(f'mp3 full: build + compile RK4 loop ({label})', time.perf_counter() - t0)
+        lay = Layout(model)
+        big = lay.pack(np.zeros(lay.npose), x, z)
+        steps = np.tile(u, (integ.chunk, 1))
+        med, spread, _ = measure(lambda: integ.run_chunk(big, steps, 1e-3),
+                                 repeat=max(3, args.repeat // 2), min_time=0.0)
+        report(f'mp3 full: RK4 1 ms, 1 s of motion ({label})', med, spread,
+               extra=f'real-time factor {1.0 / med:.1f}')

@@ -1,0 +1,123 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Sub-command `simulate`: integrate a vehicle from steady straight running under rider input.
+
+The run starts at the straight-running trim at ``--speed``; the rider input of ``--input`` (a
+manoeuvre file, config/manoeuvres/) is added to the trim's inputs. Output: CSV (stdout or
+``--out FILE.csv``) or an MCAP file (``--out FILE.mcap``: /mp3/joint_states, /mp3/odom,
+/mp3/steering_torque, /mp3/drive_force and a JSON status on /mp3/simulation/status).
+"""
+
+import csv
+import math
+import sys
+
+import numpy as np
+
+from mp3_analysis.cli_common import load_model
+from mp3_sim.errors import InputError
+
+
+def register(sub):
+    """Add the `simulate` parser."""
+    p = sub.add_parser('simulate', help='time simulation under rider input (CSV or MCAP)')
+    p.add_argument('vehicle', help='shipped vehicle name or a YAML path')
+    p.add_argument('--model', default='full', choices=('full', 'simplified'))
+    p.add_argument('--duration', type=float, required=True, help='s')
+    p.add_argument('--speed', type=float, default=10.0, help='initial speed, m/s (default 10)')
+    p.add_argument('--input', default=None, help='manoeuvre file (YAML or CSV), added to trim')
+    p.add_argument('--dt', type=float, default=1e-3, help='step, s (default 1e-3)')
+    p.add_argument('--method', default='rk4', choices=('rk4', 'radau'))
+    p.add_argument('--every', type=int, default=10, help='record every N steps (default 10)')
+    p.add_argument('--out', default=None, help='FILE.csv or FILE.mcap (default: CSV on stdout)')
+    p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
+    p.set_defaults(func=run)
+
+
+def run(args):
+    """Trim, simulate, write; exit code 0 when the run completes, 1 when it stopped early."""
+    from mp3_analysis.trim import straight
+    from mp3_sim.simulate import simulate
+    if not (math.isfinite(args.speed) and args.speed > 0):
+        raise InputError(f'--speed {args.speed}: a speed > 0 m/s')
+    if args.every < 1:
+        raise InputError(f'--every {args.every}: an integer >= 1')
+    if args.out and not args.out.endswith(('.csv', '.mcap')):
+        raise InputError(f'--out {args.out}: the file name must end in .csv or .mcap')
+    model = load_model(args)
+    trim = straight(model, args.speed)
+    if not trim.converged:
+        raise InputError(f'no steady straight running found at {args.speed} m/s '
+                         f'(residual {trim.residual:.3g})')
+    base = np.asarray(trim.u, float)
+    if args.input:
+        from mp3_driver.manoeuvre import load
+        man = load(args.input)
+
+        def inputs(t):
+            return tuple(base + np.asarray(man.value(t), float))
+    else:
+        def inputs(t):
+            return tuple(base)
+    res = simulate(model, args.duration, x0=trim.x, inputs=inputs, dt=args.dt,
+                   method=args.method, record_every=args.every)
+    print(f'simulate: {res.status} at t = {res.t_stop:.3f} s {res.reason}'.rstrip(),
+          file=sys.stderr)
+    if args.out and args.out.endswith('.mcap'):
+        _write_mcap(args.out, res)
+    else:
+        _write_csv(args.out, res)
+    return 0 if res.ok() else 1
+
+
+def _write_csv(path, res):
+    stream = open(path, 'w', newline='') if path else sys.stdout
+    try:
+        w = csv.writer(stream, lineterminator='\n')
+        w.writerow(['t'] + res.names + ['steering_torque', 'drive_force'])
+        for t, s, u in zip(res.t, res.states, res.inputs):
+            w.writerow([repr(float(t))] + [repr(float(v)) for v in s]
+                       + [repr(float(u[0])), repr(float(u[1]))])
+    finally:
+        if path:
+            stream.close()
+
+
+def _write_mcap(path, res):
+    from geometry_msgs.msg import Quaternion
+    from nav_msgs.msg import Odometry
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import Float64
+
+    from mp3_analysis.mcap_log import McapLogger
+    names, pos, vel = res.joints()
+    ix, iy, ipsi, iphi = (names.index(n) for n in ('x', 'y', 'psi', 'phi'))
+    with McapLogger(path) as log:
+        for k, t in enumerate(res.t):
+            ns = int(round(t * 1e9))
+            stamp_sec, stamp_ns = divmod(ns, 1_000_000_000)
+            js = JointState(name=names, position=list(map(float, pos[k])),
+                            velocity=list(map(float, vel[k])))
+            js.header.stamp.sec, js.header.stamp.nanosec = stamp_sec, stamp_ns
+            log.write_ros('/mp3/joint_states', js, ns)
+            od = Odometry()
+            od.header.stamp = js.header.stamp
+            od.header.frame_id, od.child_frame_id = 'odom', 'base_link'
+            od.pose.pose.position.x, od.pose.pose.position.y = float(pos[k, ix]), \
+                float(pos[k, iy])
+            od.pose.pose.orientation = _quaternion(Quaternion, pos[k, iphi], pos[k, ipsi])
+            od.twist.twist.linear.x = float(np.hypot(vel[k, ix], vel[k, iy]))
+            od.twist.twist.angular.z = float(vel[k, ipsi])
+            log.write_ros('/mp3/odom', od, ns)
+            log.write_ros('/mp3/steering_torque', Float64(data=float(res.inputs[k][0])), ns)
+            log.write_ros('/mp3/drive_force', Float64(data=float(res.inputs[k][1])), ns)
+        end = int(round(float(res.t[-1]) * 1e9))
+        log.write_json('/mp3/simulation/status', {'status': res.status, 'reason': res.reason,
+                                                  't_stop': res.t_stop}, end)
+
+
+def _quaternion(cls, roll, yaw):
+    """Quaternion of yaw about z then roll about x (the rear frame F2, ISO 8855)."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return cls(w=cy * cr, x=cy * sr, y=sy * sr, z=sy * cr)

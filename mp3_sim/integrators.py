@@ -1,0 +1,206 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Time integration of the vehicle models.
+
+Two integrators, one augmented state ``X = [x, y, psi, spin angles..., x_model..., z...]``
+(the pose and the wheel spin angles follow from the body-frame rates; ``z`` are the rigid
+contact loads, carried to warm-start their Newton solve):
+
+* fixed-step RK4 as a CasADi function, so that its loop runs inside CasADi (``mapaccum``):
+  compiled to C for batch runs and the simulator node, or on the virtual machine. At every
+  stage the contact loads take two Newton steps from the carried value (quadratic
+  convergence from a warm start; the residual is reported per step).
+* an adaptive implicit integrator (scipy Radau with the exact Jacobian) for stiff cases: the
+  Whipple bicycle's non-slip dampers (eigenvalues ~ -1e7 1/s) or near-rigid tyres.
+
+RK4 at 1 ms is stable for |lambda dt| < 2.8: realistic tyres (radial modes ~ 100 rad/s,
+relaxation ~ V/sigma) are well inside at road speeds (DESIGN.md §3).
+"""
+
+import casadi as ca
+import numpy as np
+
+from mp3_sim.codegen import compile_functions
+
+SPIN_PREFIX = 'chi'
+
+
+class Layout:
+    """Where things sit in the augmented state X of a model."""
+
+    def __init__(self, model):
+        """Derive the layout from the model's state names."""
+        self.model = model
+        w = model.defn.w_names
+        self.spin_rates = [n for n in w if n.startswith(SPIN_PREFIX)]
+        self.pose_names = ['x', 'y', 'psi'] + [n[:-4] for n in self.spin_rates]
+        self.npose = len(self.pose_names)
+        self.nx = model.nx
+        self.nz = model.nz
+        self.size = self.npose + self.nx + self.nz
+
+    def split(self, big):
+        """(pose, x_model, z) views of an augmented state vector."""
+        a, b = self.npose, self.npose + self.nx
+        return big[:a], big[a:b], big[b:]
+
+    def pack(self, pose, x, z):
+        """Augmented state from its parts (numpy)."""
+        return np.concatenate([np.asarray(pose, float), np.asarray(x, float),
+                               np.asarray(z, float)])
+
+    def names(self):
+        """Names of the augmented state entries."""
+        return (self.pose_names + self.model.state_names
+                + [f'z.{n}' for n in self.model.defn.z_names])
+
+
+def _functions(model, layout):
+    """SX step functions of the model (shared by the RK4 and the compiled loop)."""
+    d = model.defn
+    x = ca.SX.sym('x', model.nx)
+    z = ca.SX.sym('z', model.nz)
+    u = ca.SX.sym('u', 2)
+    p = ca.SX.sym('p', d.param.vector().numel())
+    diss = ca.SX.sym('diss')
+    f = ca.Function('f_inner', [x, z, u, p, diss], [d.f(x, z, u, p, diss)])
+    g = d.g(x, z, u, p, diss)
+    newton = ca.Function('z_newton', [x, z, u, p, diss],
+                         [z - ca.solve(ca.jacobian(g, z), g)] if model.nz else [z])
+    gres = ca.Function('g_res', [x, z, u, p, diss], [g])
+    return f, newton, gres
+
+
+def rk4_function(model, name='rk4_step'):
+    """CasADi function ``(X, u, p, dt, diss) -> (X_next, residual)`` of one RK4 step."""
+    lay = Layout(model)
+    f, newton, gres = _functions(model, lay)
+    big = ca.MX.sym('X', lay.size)
+    u = ca.MX.sym('u', 2)
+    p = ca.MX.sym('p', model.p.size)
+    dt = ca.MX.sym('dt')
+    diss = ca.MX.sym('diss')
+    pose, x, z = big[:lay.npose], big[lay.npose:lay.npose + lay.nx], big[lay.npose + lay.nx:]
+    iu, iv, ir = (model.index(n) for n in ('u', 'v', 'r'))
+    ispin = [model.index(n) for n in lay.spin_rates]
+
+    def loads(xs, zs):
+        for _ in range(2):
+            zs = newton(xs, zs, u, p, diss)
+        return zs
+
+    def rates(xs, zs, psi):
+        xd = f(xs, zs, u, p, diss)
+        c, s = ca.cos(psi), ca.sin(psi)
+        pd = ca.vertcat(xs[iu] * c - xs[iv] * s, xs[iu] * s + xs[iv] * c, xs[ir],
+                        *[xs[i] for i in ispin])
+        return pd, xd
+
+    psi = pose[2]
+    z1 = loads(x, z)
+    p1, k1 = rates(x, z1, psi)
+    x2 = x + dt / 2 * k1
+    z2 = loads(x2, z1)
+    p2, k2 = rates(x2, z2, psi + dt / 2 * p1[2])
+    x3 = x + dt / 2 * k2
+    z3 = loads(x3, z2)
+    p3, k3 = rates(x3, z3, psi + dt / 2 * p2[2])
+    x4 = x + dt * k3
+    z4 = loads(x4, z3)
+    p4, k4 = rates(x4, z4, psi + dt * p3[2])
+    x_next = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    pose_next = pose + dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4)
+    z_next = loads(x_next, z4)
+    res = gres(x_next, z_next, u, p, diss)
+    resn = ca.norm_inf(res) if model.nz else ca.MX(0)
+    return ca.Function(name, [big, u, p, dt, diss],
+                       [ca.vertcat(pose_next, x_next, z_next), resn],
+                       ['X', 'u', 'p', 'dt', 'diss'], ['X_next', 'residual'])
+
+
+class RK4:
+    """Fixed-step RK4 with the loop inside CasADi, in chunks of ``chunk`` steps.
+
+    ``compiled``: as :class:`mp3_sim.model.Model` (True: C, cached by structure).
+    """
+
+    def __init__(self, model, chunk=100, compiled=False):
+        """Build the step and the chunked loop (``mapaccum``) for ``model``."""
+        self.model = model
+        self.layout = Layout(model)
+        self.chunk = int(chunk)
+        step = rk4_function(model)
+        # mapaccum: X is accumulated, u is mapped (one per step), p, dt, diss broadcast.
+        loop = step.mapaccum('rk4_chunk', self.chunk, [0], [0])
+        self.step = step
+        self.loop = loop
+        if compiled:
+            lib = compile_functions(f'mp3_sim_{model.name}_{self.chunk}', [step, loop])
+            self.step, self.loop = lib['rk4_step'], lib['rk4_chunk']
+
+    def run_chunk(self, big, u_steps, dt, diss=1.0):
+        """Advance ``chunk`` steps; return (states after each step (size x chunk), residuals)."""
+        u = np.asarray(u_steps, float).reshape(self.chunk, 2).T
+        out, res = self.loop(big, u, self.model.p, dt, diss)
+        return np.array(out), np.array(res).ravel()
+
+    def advance(self, big, u, dt, diss=1.0):
+        """One step from augmented state ``big`` with constant input ``u``."""
+        out, res = self.step(big, u, self.model.p, dt, diss)
+        return np.array(out).ravel(), float(res)
+
+
+def radau(model, big0, t_span, inputs, diss=1.0, rtol=1e-8, atol=1e-10, t_eval=None,
+          events=None):
+    """Adaptive implicit integration (scipy Radau, exact Jacobian) of the augmented state.
+
+    ``inputs(t) -> (steering torque, drive force)``. The rigid contact loads are solved at
+    every evaluation (Newton), so the integrated state is the ODE's; z entries are refreshed.
+    """
+    from scipy.integrate import solve_ivp
+    lay = Layout(model)
+    iu, iv, ir = (model.index(n) for n in ('u', 'v', 'r'))
+    ispin = [model.index(n) for n in lay.spin_rates]
+    zcache = {'z': np.asarray(lay.split(big0)[2], float)}
+
+    def rhs(t, y):
+        x = y[:model.nx]
+        psi = y[model.nx + 2]
+        u = np.asarray(inputs(t), float)
+        z = model.solve_z(x, zcache['z'], u, diss) if model.nz else np.zeros(0)
+        zcache['z'] = z
+        xd = model.f(x, z, u, diss)
+        c, s = np.cos(psi), np.sin(psi)
+        pd = [x[iu] * c - x[iv] * s, x[iu] * s + x[iv] * c, x[ir]] + [x[i] for i in ispin]
+        return np.concatenate([xd, pd])
+
+    def jac(t, y):
+        x = y[:model.nx]
+        u = np.asarray(inputs(t), float)
+        a, _ = model.linearize(x, model.solve_z(x, zcache['z'], u, diss) if model.nz else None,
+                               u, diss)
+        n = y.size
+        j = np.zeros((n, n))
+        j[:model.nx, :model.nx] = a
+        psi = y[model.nx + 2]
+        c, s = np.cos(psi), np.sin(psi)
+        r0 = model.nx
+        j[r0, iu], j[r0, iv], j[r0, model.nx + 2] = c, -s, -x[iu] * s - x[iv] * c
+        j[r0 + 1, iu], j[r0 + 1, iv], j[r0 + 1, model.nx + 2] = s, c, x[iu] * c - x[iv] * s
+        j[r0 + 2, ir] = 1.0
+        for k, i in enumerate(ispin):
+            j[r0 + 3 + k, i] = 1.0
+        return j
+
+    pose0, x0, _z0 = lay.split(np.asarray(big0, float))
+    y0 = np.concatenate([x0, pose0])
+    sol = solve_ivp(rhs, t_span, y0, method='Radau', jac=jac, rtol=rtol, atol=atol,
+                    t_eval=t_eval, events=events)
+    states = []
+    for k in range(sol.y.shape[1]):
+        y = sol.y[:, k]
+        x = y[:model.nx]
+        u = np.asarray(inputs(sol.t[k]), float)
+        z = model.solve_z(x, zcache['z'], u, diss) if model.nz else np.zeros(0)
+        states.append(lay.pack(y[model.nx:], x, z))
+    return sol, np.array(states)

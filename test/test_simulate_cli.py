@@ -1,0 +1,61 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""`mp3-stability simulate`: CSV and MCAP output, bad input, from the command line."""
+
+import csv
+import io
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import REPO
+
+
+def _run(*args):
+    return subprocess.run([sys.executable, '-m', 'mp3_analysis', 'simulate', *args],
+                          capture_output=True, text=True, cwd=REPO, timeout=600)
+
+
+def test_csv_run_holds_the_straight_trim():
+    res = _run('scooter_2w', '--model', 'simplified', '--duration', '0.2', '--speed', '8')
+    assert res.returncode == 0, res.stderr
+    rows = list(csv.DictReader(io.StringIO(res.stdout)))
+    assert len(rows) == 21                      # t = 0 and every 10 ms
+    assert float(rows[-1]['t']) == pytest.approx(0.2)
+    assert float(rows[-1]['x']) == pytest.approx(8 * 0.2, rel=1e-6)
+    assert abs(float(rows[-1]['phi'])) < 1e-9
+    assert 'completed' in res.stderr
+
+
+def test_mcap_run_is_readable_with_every_topic(tmp_path):
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+    out = tmp_path / 'run.mcap'
+    manoeuvre = os.path.join(REPO, 'config', 'manoeuvres', 'wobble_impulse.yaml')
+    res = _run('mp3', '--duration', '0.3', '--input', manoeuvre, '--out', str(out))
+    assert res.returncode == 0, res.stderr
+    topics = ['/mp3/joint_states', '/mp3/odom', '/mp3/steering_torque', '/mp3/drive_force']
+    counts = dict.fromkeys(topics, 0)
+    names = None
+    with open(out, 'rb') as fh:
+        reader = make_reader(fh, decoder_factories=[DecoderFactory()])
+        for _schema, channel, _raw, msg in reader.iter_decoded_messages(topics=topics):
+            counts[channel.topic] += 1
+            if channel.topic == '/mp3/joint_states':
+                names = list(msg.name)
+    assert all(c == 31 for c in counts.values()), counts
+    assert names == ['x', 'y', 'psi', 'r2', 'phi', 'theta2', 'theta3', 'beta', 'delta',
+                     'theta11', 'theta12', 'chi2', 'chi11', 'chi12']
+
+
+@pytest.mark.parametrize('args, word', [
+    (['mp3', '--duration', '-1'], 'duration'),
+    (['mp3', '--duration', '1', '--out', 'run.txt'], '--out'),
+    (['mp3', '--duration', '1', '--speed', '0'], '--speed'),
+])
+def test_bad_input_is_one_line_exit_2(args, word):
+    res = _run(*args)
+    assert res.returncode == 2
+    assert 'Traceback' not in res.stderr and word in res.stderr
