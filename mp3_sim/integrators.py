@@ -136,7 +136,7 @@ class RK4:
         self.loop = loop
         if compiled:
             lib = compile_functions(f'mp3_sim_{model.name}_{self.chunk}', [step, loop])
-            self.step, self.loop = lib['rk4_step'], lib['rk4_chunk']
+            self.step, self.loop = lib[step.name()], lib[loop.name()]
 
     def run_chunk(self, big, u_steps, dt, diss=1.0):
         """Advance ``chunk`` steps; return (states after each step (size x chunk), residuals)."""

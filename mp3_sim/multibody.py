@@ -159,6 +159,39 @@ class System:
             m += b.mass * (jv.T @ jv) + jw.T @ b.inertia @ jw
         return m
 
+    def equations(self):
+        """Return (B, h) with B q'' = h, by virtual power (Kane's form of Lagrange's equations).
+
+        For each body, v = Jv q' and Omega_b = Jw q' (body axes); their time derivatives are
+        J q'' + (dJ/dt) q', with (dJ/dt) q' = d(J q')/dq q' by forward-mode AD. Then
+
+            B = sum m Jv^T Jv + Jw^T I Jw
+            h = Q - dV/dq - sum [m Jv^T (dJv/dt q') + Jw^T (I dJw/dt q' + Omega_b x I Omega_b)]
+
+        which equals :meth:`lagrange_terms` identically (a test checks it) but costs a few
+        forward sweeps over small expressions instead of differentiating B q' and T: the
+        three-wheeler's h drops from ~72k to a fraction of the operations.
+        """
+        n = self.q.numel()
+        m = ca.SX.zeros(n, n)
+        h = self.Q - ca.gradient(self.potential, self.q)
+        for b in self.bodies:
+            v = self.velocity(b.com)
+            jv = ca.jacobian(v, self.qd)
+            w_body = b.rot.T @ self.angular_velocity(b)
+            jw = ca.jacobian(w_body, self.qd)
+            m += b.mass * (jv.T @ jv) + jw.T @ b.inertia @ jw
+            bias_v = ca.jtimes(v, self.q, self.qd)
+            bias_w = ca.jtimes(w_body, self.q, self.qd)
+            # Euler's equations in the body's frame R, which turns at the frame rate: for a
+            # wheel R does not spin, so the gyroscopic term uses R's rate, not the wheel's.
+            w_frame = w_body if b.spin is None else \
+                b.rot.T @ vee(ca.reshape(ca.jtimes(ca.vec(b.rot), self.q, self.qd), 3, 3)
+                              @ b.rot.T)
+            h -= b.mass * (jv.T @ bias_v) + jw.T @ (
+                b.inertia @ bias_w + ca.cross(w_frame, b.inertia @ w_body))
+        return m, h
+
     def lagrange_terms(self):
         """Return (B, h) with B q'' = h the unconstrained equations of motion.
 

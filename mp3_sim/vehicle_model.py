@@ -520,7 +520,7 @@ class _Assembled:
         dissipative = (sum(b.dissipative, ca.SX.zeros(n)) + b.aero_q + b.normal_diss
                        + b.slip_q)
         sysm.Q = conservative + b.normal_cons + diss * dissipative + b.input_q
-        mass, h = sysm.lagrange_terms()
+        mass, h = sysm.equations()
         # Constraints of the rigid variant: penetrations vanish. Rear: r2 = R2 exactly.
         if b.rigid:
             phi_c = b.pen
