@@ -23,6 +23,7 @@ import numpy as np
 from mp3_sim.codegen import compile_functions
 
 SPIN_PREFIX = 'chi'
+LOOP_FLAGS = ('-O3', '-fPIC', '-shared', '-fno-math-errno')
 
 
 class Layout:
@@ -135,7 +136,9 @@ class RK4:
         self.step = step
         self.loop = loop
         if compiled:
-            lib = compile_functions(f'mp3_sim_{model.name}_{self.chunk}', [step, loop])
+            # The loop's C is small (it calls f), so -O3 costs seconds and buys ~30 % speed.
+            lib = compile_functions(f'mp3_sim_{model.name}_{self.chunk}', [step, loop],
+                                    flags=LOOP_FLAGS)
             self.step, self.loop = lib[step.name()], lib[loop.name()]
 
     def run_chunk(self, big, u_steps, dt, diss=1.0):

@@ -608,7 +608,10 @@ class _Assembled:
             # B q'' = h - Jc^T lambda, lambda = normal loads (penetration gradient = -height)
             lam = sol[n:]
         else:
-            acc = ca.solve(mass_s, rhs)
+            # B is symmetric positive definite: a symbolic Cholesky factor and two triangular
+            # solves cost a quarter of a general (QR) solve.
+            chol = ca.chol(mass_s)
+            acc = ca.solve(chol, ca.solve(chol.T, rhs))
             lam = ca.SX(0, 1)
         wdot = ca.vertcat(*[acc[idx[nm]] for nm in rates])
         qdot_red = ca.vertcat(*[qd_full[idx[nm]] for nm in red])
