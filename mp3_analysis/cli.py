@@ -18,6 +18,7 @@ from mp3_sim.errors import InputError
 SUBCOMMAND_MODULES = [
     'mp3_analysis.eigen_cli',
     'mp3_analysis.simulate_cli',
+    'mp3_analysis.study',
     'mp3_analysis.mcap_cli',
     'mp3_analysis.tyre_cli',
 ]

@@ -154,7 +154,9 @@ def analyse(model, a):
                 same.sort(key=lambda m: -content(model, m[0], m[2]).get('steer', 0))
             elif name == 'weave':
                 same.sort(key=lambda m: abs(m[0].imag))
-            else:
+            elif name == 'castering':       # the fast, stable steer root
+                same.sort(key=lambda m: m[0].real)
+            else:                           # capsize: the slowest roll root
                 same.sort(key=lambda m: abs(m[0]))
             for k, m in enumerate(same[1:], start=2):
                 m[1] = f'{name}_{k}'

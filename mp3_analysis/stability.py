@@ -33,6 +33,36 @@ class EigenSweep:
             self.per_speed.append(modal.analyse(model, a))
         self.tracks = modal.track(self.per_speed)
         self.track_labels = self._label_tracks()
+        self.labels = self._final_labels()
+
+    def _final_labels(self):
+        """labels[i][j]: the label of mode j at speed i.
+
+        The eigenvector content decides (it is unique per speed); tracking only names the
+        real roots that belong to a tracked main mode but carry no main label themselves,
+        such as the benchmark's two real weave roots below 0.68 m/s. Across a coalescence or
+        a mode exchange this follows the physics rather than the branch.
+        """
+        labels = [[m[1] for m in modes] for modes in self.per_speed]
+        for k, tr in enumerate(self.tracks):
+            name = self.track_labels[k]
+            if name not in MAIN_MODES:
+                continue
+            for i, j in enumerate(tr):
+                own = labels[i][j]
+                if own not in MAIN_MODES and name not in labels[i] \
+                        and abs(self.per_speed[i][j][0].imag) < 1e-9 and own != 'constraint':
+                    labels[i][j] = name
+        # the benchmark's pair of real weave roots: both belong to weave
+        for k, tr in enumerate(self.tracks):
+            if self.track_labels[k] != 'weave':
+                continue
+            for i, j in enumerate(tr):
+                own = labels[i][j]
+                if own.split('_')[0] in ('capsize', 'castering') and own not in MAIN_MODES \
+                        and abs(self.per_speed[i][j][0].imag) < 1e-9:
+                    labels[i][j] = 'weave'
+        return labels
 
     def _label_tracks(self):
         """One label per track: the most frequent per-point label, main modes first."""
@@ -62,11 +92,9 @@ class EigenSweep:
         """Eigen rows (DESIGN.md §6): one per mode (im >= 0) and speed."""
         out = []
         for i, t in enumerate(self.trims):
-            for k, tr in enumerate(self.tracks):
-                lam = self.per_speed[i][tr[i]][0]
-                lab = self.track_labels[k]
-                constraint = 'constraint' in (lab, self.per_speed[i][tr[i]][1])
-                if lam.imag < -1e-9 or (constraint and not include_constraint):
+            for j, (lam, _lab, _vec) in enumerate(self.per_speed[i]):
+                lab = self.labels[i][j]
+                if lam.imag < -1e-9 or (lab == 'constraint' and not include_constraint):
                     continue
                 wn = abs(lam)
                 out.append({'speed_mps': float(t.speed), 'mode': lab,
@@ -77,15 +105,14 @@ class EigenSweep:
         return out
 
     def mode_series(self, name):
-        """Eigenvalue of the track labelled ``name`` (im >= 0 member) at each speed."""
-        ks = [k for k, lab in enumerate(self.track_labels) if lab == name]
-        if not ks:
-            return None
+        """Eigenvalue labelled ``name`` at each speed (its im >= 0 member; NaN where absent)."""
         vals = []
         for i in range(len(self.speeds)):
-            cand = [self.per_speed[i][self.tracks[k][i]][0] for k in ks]
-            vals.append(max(cand, key=lambda z: z.imag))
-        return np.array(vals)
+            cand = [m[0] for j, m in enumerate(self.per_speed[i]) if self.labels[i][j] == name]
+            vals.append(max(cand, key=lambda z: (z.imag, z.real)) if cand
+                        else complex(np.nan, np.nan))
+        vals = np.array(vals)
+        return None if np.all(np.isnan(vals.real)) else vals
 
     def critical(self):
         """Speeds where capsize, weave or wobble change stability: [(mode, v, direction)]."""
