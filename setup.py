@@ -25,6 +25,9 @@ CONSOLE_SCRIPTS = [
     'mp3-stability = mp3_analysis.cli:main',
     'replay = mp3_driver.replay_node:main',
     'rider_input = mp3_driver.rider_input_node:main',
+    'simulator = mp3_sim.simulator_node:main',
+    'virtual_driver = mp3_driver.driver_node:main',
+    'analysis = mp3_analysis.analysis_node:main',
 ]
 
 setup(
