@@ -68,14 +68,18 @@ class Body:
     """A rigid body: mass, centre of mass and inertia, placed by expressions of ``q``.
 
     ``com`` is the centre of mass in ground axes, ``rot`` the rotation body -> ground, and
-    ``inertia`` the tensor about the centre of mass in *body* axes. ``spin`` (optional) is
+    ``inertia`` the tensor about the centre of mass in *body* axes. ``omega`` (optional) is the
+    angular velocity of the frame ``rot`` in ground axes, when the builder knows it from its
+    joint chain (sum of joint rates times joint axes): far cheaper than differentiating the
+    rotation matrix, which is the fallback. ``spin`` (optional) is
     ``(rate, axis_body)``: an extra angular velocity about a body-fixed axis of symmetry, used
     for wheels so that their orientation matrices need not contain the spin angle (valid
     because a wheel's inertia is axisymmetric about its axle).
     """
 
-    def __init__(self, name, mass, com, rot, inertia, spin=None):
+    def __init__(self, name, mass, com, rot, inertia, spin=None, omega=None):
         """Store the body; all arguments may be SX expressions."""
+        self.omega = omega
         self.name = name
         self.mass = mass
         self.com = com
@@ -101,11 +105,16 @@ class System:
         """Ground-frame velocity of a point given by an expression of ``q``."""
         return ca.jtimes(point, self.q, self.qd)
 
+    def frame_angular_velocity(self, body):
+        """Angular velocity (ground axes) of the frame ``body.rot``: given, or vee(R' R^T)."""
+        if body.omega is not None:
+            return body.omega
+        rdot = ca.reshape(ca.jtimes(ca.vec(body.rot), self.q, self.qd), 3, 3)
+        return vee(rdot @ body.rot.T)
+
     def angular_velocity(self, body):
-        """Angular velocity of ``body`` in ground axes: vee(R' R^T) plus its spin."""
-        rdot = ca.jtimes(ca.vec(body.rot), self.q, self.qd)
-        rdot = ca.reshape(rdot, 3, 3)
-        w = vee(rdot @ body.rot.T)
+        """Angular velocity of ``body`` in ground axes: its frame's plus its spin."""
+        w = self.frame_angular_velocity(body)
         if body.spin is not None:
             rate, axis = body.spin
             w = w + rate * (body.rot @ axis)
@@ -176,8 +185,9 @@ class System:
         m = ca.SX.zeros(n, n)
         h = self.Q - ca.gradient(self.potential, self.q)
         for b in self.bodies:
-            v = self.velocity(b.com)
-            jv = ca.jacobian(v, self.qd)
+            # v = J q' with J = d(com)/dq: one Jacobian, not a forward sweep differentiated
+            jv = ca.jacobian(b.com, self.q)
+            v = jv @ self.qd
             w_body = b.rot.T @ self.angular_velocity(b)
             jw = ca.jacobian(w_body, self.qd)
             m += b.mass * (jv.T @ jv) + jw.T @ b.inertia @ jw
@@ -185,9 +195,7 @@ class System:
             bias_w = ca.jtimes(w_body, self.q, self.qd)
             # Euler's equations in the body's frame R, which turns at the frame rate: for a
             # wheel R does not spin, so the gyroscopic term uses R's rate, not the wheel's.
-            w_frame = w_body if b.spin is None else \
-                b.rot.T @ vee(ca.reshape(ca.jtimes(ca.vec(b.rot), self.q, self.qd), 3, 3)
-                              @ b.rot.T)
+            w_frame = w_body if b.spin is None else b.rot.T @ self.frame_angular_velocity(b)
             h -= b.mass * (jv.T @ bias_v) + jw.T @ (
                 b.inertia @ bias_w + ca.cross(w_frame, b.inertia @ w_body))
         return m, h

@@ -242,7 +242,16 @@ class _Builder:
         o_ref = ca.vertcat(wb + trail, 0, 0)                 # axis meets the ground
         c2_ref = ca.vertcat(0, 0, R2)
 
+        q, qd = sysm.q, sysm.qd
+
+        def rate(name):
+            return ca.jtimes(c[name], q, qd)
         f2 = rot_z(c['psi']) @ rot_x(c['phi'])
+        # frame angular velocities from the joint chain (ground axes)
+        w_f2 = rate('psi') * EZ + rate('phi') * (rot_z(c['psi']) @ ca.DM([1, 0, 0]))
+        w_unit = w_f2 + rate('theta2') * (f2 @ EY)
+        w_body = w_f2 + rate('theta3') * (f2 @ EY)
+        self.rate, self.w_body = rate, w_body
         p2 = ca.vertcat(c['x'], c['y'], 0)
         c2 = p2 + rc2 * EZ + (c['r2'] - rc2) * (f2 @ EZ)
         r_unit = f2 @ rot_y(c['theta2'])
@@ -268,24 +277,26 @@ class _Builder:
         rear_wheel = sysm.add_body(Body('rear_wheel', m, c2, r_unit,
                                         inertia_tensor(ixx, iyy, ixx, 0),
                                         spin=(self.crate['chi2'] if 'chi2' in self.crate
-                                              else 0, EY)))
+                                              else 0, EY), omega=w_unit))
         self.tyre_list.append(('rear', rear_wheel, c2, R2, rc2, 'rear', 'chi2'))
-        for key, place, rot in (('rear_unit', unit_point, r_unit),
-                                ('main_body', body_point, r_body),
-                                ('rider', body_point, r_body)):
+        for key, place, rot, omega in (('rear_unit', unit_point, r_unit, w_unit),
+                                       ('main_body', body_point, r_body, w_body),
+                                       ('rider', body_point, r_body, w_body)):
             bp = self.body_params(key)
             if bp is not None:
-                sysm.add_body(Body(key, bp[0], place(bp[1]), rot, bp[2]))
+                sysm.add_body(Body(key, bp[0], place(bp[1]), rot, bp[2], omega=omega))
 
         r_steer = r_body @ rot_axis(es, c['delta'])
         self.r_steer = r_steer
+        self.w_steer = w_body + rate('delta') * (r_body @ es)
         o_now = body_point(o_ref)
 
         def steer_point(p, shift=0):
             return o_now + shift + r_steer @ (p - o_ref)
         bp = self.body_params('steering.handlebar')
         if bp is not None:
-            sysm.add_body(Body('handlebar', bp[0], steer_point(bp[1]), r_steer, bp[2]))
+            sysm.add_body(Body('handlebar', bp[0], steer_point(bp[1]), r_steer, bp[2],
+                               omega=self.w_steer))
 
         if three:
             track = self.k('track')
@@ -298,7 +309,8 @@ class _Builder:
                     mm = self.k(f'{key}.mass')
                     piv_a = self.xz(f'{key}.pivot')
                     sysm.add_body(Body(arm, mm, body_point(piv_a), r_body @ ra,
-                                       self.inertia(f'{key}.inertia')))
+                                       self.inertia(f'{key}.inertia'),
+                                       omega=w_body + rate('beta') * (r_body @ ea)))
             self.fronts = []
             for side, sgn, lever_c, spin_c in (('left', 1, 'theta11', 'chi11'),
                                                ('right', -1, 'theta12', 'chi12')):
@@ -306,7 +318,7 @@ class _Builder:
                 tb = self.body_params('four_link.tube', y=sgn * half)
                 if tb is not None:
                     sysm.add_body(Body(f'tube_{side}', tb[0], body_point(tb[1]) + shift,
-                                       r_body, tb[2]))
+                                       r_body, tb[2], omega=w_body))
                 self._front_assembly(side, sgn, sgn * half, sgn * track / 2, steer_point,
                                      shift, lever_c, spin_c, wb, R1, rc1)
         else:
@@ -327,7 +339,8 @@ class _Builder:
         # (config/vehicles/SCHEMA.md); only the outer tube sits on the tube axis.
         bp = self.body_params('front_suspension.steered', y=y_wheel)
         if bp is not None:
-            sysm.add_body(Body(f'steered_{side}', bp[0], sp(bp[1]), r_steer, bp[2]))
+            sysm.add_body(Body(f'steered_{side}', bp[0], sp(bp[1]), r_steer, bp[2],
+                               omega=self.w_steer))
         c1_ref = ca.vertcat(wb, y_wheel, R1)
         stype = _lookup(self.v, 'front_suspension.type', 'lever')
         if not _has(self.v, 'front_suspension'):
@@ -337,14 +350,17 @@ class _Builder:
                                           ca.cos(self.k('steering.caster')))
             slide = c[lever_c] * es_now
             r_wheel = r_steer
+            w_wheel = self.w_steer
             centre = sp(c1_ref) + slide
             lb = self.body_params('front_suspension.lever', y=y_wheel)
             if lb is not None:
-                sysm.add_body(Body(f'slider_{side}', lb[0], sp(lb[1]) + slide, r_steer, lb[2]))
+                sysm.add_body(Body(f'slider_{side}', lb[0], sp(lb[1]) + slide, r_steer, lb[2],
+                                   omega=self.w_steer))
             stroke = c[lever_c]
         elif stype == 'lever':
             l_ref = self.xz('front_suspension.lever_pivot', y_wheel)
             r_wheel = r_steer @ rot_y(c[lever_c])
+            w_wheel = self.w_steer + self.rate(lever_c) * (r_steer @ EY)
             l_now = sp(l_ref)
 
             def lp(p):
@@ -352,13 +368,15 @@ class _Builder:
             centre = lp(c1_ref)
             lb = self.body_params('front_suspension.lever', y=y_wheel)
             if lb is not None:
-                sysm.add_body(Body(f'lever_{side}', lb[0], lp(lb[1]), r_wheel, lb[2]))
+                sysm.add_body(Body(f'lever_{side}', lb[0], lp(lb[1]), r_wheel, lb[2],
+                                   omega=w_wheel))
             d = c1_ref - l_ref
             th = c[lever_c]
             # axle travel along the steered frame's z, + = bump
             stroke = -d[0] * ca.sin(th) + d[2] * (ca.cos(th) - 1)
         else:  # Whipple: rigid fork
             r_wheel = r_steer
+            w_wheel = self.w_steer
             centre = sp(c1_ref)
             stroke = None
         m = self.k('front_wheel.mass')
@@ -366,7 +384,7 @@ class _Builder:
         iyy = self.k('front_wheel.iyy')
         wheel = sysm.add_body(Body(f'wheel_{side}', m, centre, r_wheel,
                                    inertia_tensor(ixx, iyy, ixx, 0),
-                                   spin=(self.crate.get(spin_c, 0), EY)))
+                                   spin=(self.crate.get(spin_c, 0), EY), omega=w_wheel))
         self.tyre_list.append((side, wheel, centre, R1, rc1, 'front', spin_c))
         if stroke is not None and not self.rigid:
             self._suspension_spring('front_suspension', stroke)
