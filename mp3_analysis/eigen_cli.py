@@ -23,6 +23,9 @@ def register(sub):
     p.set_defaults(func=run_critical)
     p = sub.add_parser('trim', help='steady states against speed (straight or turning)')
     add_vehicle_args(p)
+    p.add_argument('--method', default='direct', choices=('direct', 'driver'),
+                   help='direct: Newton trim; driver: the paper\'s virtual driver, a '
+                        'quasi-steady closed-loop speed ramp (0.2 m/s^2)')
     p.set_defaults(func=run_trim)
 
 
@@ -74,14 +77,24 @@ def run_trim(args):
     speeds, radius, model = _setup(args)
     bar = progress_printer(f'{args.vehicle} trim', len(speeds))
     try:
-        trims = trim_sweep(model, speeds, radius, progress=bar)
+        if getattr(args, 'method', 'direct') == 'driver':
+            from mp3_analysis.driver_method import quasi_steady_sweep
+            speeds = sorted(speeds)
+            found = quasi_steady_sweep(model, radius, speeds[0], speeds[-1], speeds=speeds)
+            pairs = [(r['speed_mps'], r) for r in found]
+        else:
+            found = trim_sweep(model, speeds, radius, progress=bar)
+            pairs = [(t.speed, t.row()) for t in found]
     finally:
         bar.close()
     rows = []
-    for t in trims:
-        r = t.row()
+    for speed, r in pairs:
         r.update(vehicle=model.vehicle.name, model=model.variant,
-                 radius_m=_radius_field(radius), speed_mps=t.speed)
+                 radius_m=_radius_field(radius), speed_mps=speed)
         rows.append(r)
     write_rows(rows, TRIM_FIELDS, args.format)
+    if getattr(found, 'status', 'completed') != 'completed':
+        import sys
+        print(f'trim --method driver: {found.status}: {found.reason}', file=sys.stderr)
+        return 1
     return 0

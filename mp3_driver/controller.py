@@ -58,23 +58,24 @@ from mp3_sim.errors import InputError
 #: steer rate). See the module docstring for how the numbers were chosen.
 SCHEDULE = {
     'speed': (3.0, 5.0, 8.0, 12.0, 20.0, 30.0, 40.0),
-    'kp': (100.0, 100.0, 100.0, 100.0, 100.0, 67.0, 60.0),
-    'kd': (300.0, 183.0, 150.0, 110.0, 25.0, 3.3, 1.0),
+    'kp': (400.0, 400.0, 400.0, 400.0, 200.0, 67.0, 60.0),
+    'kd': (300.0, 183.0, 150.0, 220.0, 50.0, 3.3, 1.0),
     'cs': (15.0, 12.0, 8.0, 4.0, 2.0, 1.0, 0.5),
 }
 
 #: Scalar gains and limits (SI units); any of them can be overridden with ``gains={...}``.
 DEFAULTS = {
-    'ki_roll': 0.5,         # integral of roll error, as a fraction of kp (1/s)
+    'ki_roll': 0.3,         # integral of roll error, as a fraction of kp (1/s)
     'preview_time': 1.2,    # T (s): time constant of the path loop
     'preview_min': 3.0,     # L_min (m): keeps the path loop gentle at walking speed
-    'ki_yaw': 0.6,          # integral of yaw-rate error -> roll reference (1/s), times v/g
+    'ki_yaw': 0.3,          # integral of yaw-rate error -> roll reference (1/s), times v/g
     'kv': 1.5,              # speed error -> acceleration (1/s)
     'kiv': 0.4,             # integral of speed error -> acceleration (1/s^2)
     'crr': 0.012,           # rolling-resistance coefficient for the feed-forward (-)
     'max_torque': 200.0,    # |steering torque| limit (N m)
     'max_force_g': 0.8,     # |drive force| limit as a fraction of the weight (-)
     'max_roll_ref': 0.9,    # |roll reference| limit (rad)
+    'max_roll_rate': 0.6,   # |rate of the roll reference| limit (rad/s)
     'max_lat_acc_g': 1.0,   # |v^2 k| limit on the commanded curvature, in g (-)
     'max_speed': 60.0,      # speed targets are clamped to [0, max_speed] (m/s)
     'min_radius': 2.0,      # |R| targets below this are clamped to it (m)
@@ -173,8 +174,10 @@ class VirtualDriver:
         self._t_prev = None
         self._v_ref = None
         self._int_roll = 0.0
+        self._phi_ref = None
         self._int_yaw = 0.0
         self._int_speed = 0.0
+        self.last_acceleration = 0.0     # the speed reference's ramp rate (m/s^2)
         self.last = {}
 
     # ---- helpers ---------------------------------------------------------------------
@@ -199,7 +202,7 @@ class VirtualDriver:
 
     # ---- the control law -------------------------------------------------------------
     def command(self, t, pose, x):
-        """Inputs (steering torque N m, drive force N) for time ``t`` (s), ``pose`` and state.
+        """Return (steering torque N m, drive force N) for time ``t`` (s), ``pose`` and state.
 
         ``pose`` = (x, y, psi) of the rear contact (m, m, rad); ``x`` = model state vector.
         Integrators advance by the time since the previous call (0 on the first call, at most
@@ -248,10 +251,20 @@ class VirtualDriver:
 
         # 2. curvature -> roll reference (point-mass relation + yaw-rate integral)
         lim_yaw = 0.5 * gn['max_roll_ref'] * self.g / v_ctl   # integral clamp (rad)
+        int_yaw = self._int_yaw
         self._int_yaw = min(max(self._int_yaw + dt * (r_cmd - r), -lim_yaw), lim_yaw)
         phi_ref = -math.atan(speed * r_cmd / self.g) \
             - gn['ki_yaw'] * v_ctl / self.g * self._int_yaw
         phi_ref = min(max(phi_ref, -gn['max_roll_ref']), gn['max_roll_ref'])
+        # rate limit: entering a turn from upright asks for a step in roll, which would
+        # saturate the torque and, at speed, throw the vehicle over
+        if self._phi_ref is not None:
+            step = gn['max_roll_rate'] * dt
+            limited = min(max(phi_ref, self._phi_ref - step), self._phi_ref + step)
+            if limited != phi_ref:
+                self._int_yaw = int_yaw       # no wind-up while the rate limit acts
+            phi_ref = limited
+        self._phi_ref = phi_ref
 
         # 3. roll -> steering torque
         kp, kd, cs = self.scheduled(speed)
@@ -267,6 +280,7 @@ class VirtualDriver:
         self._int_speed = min(max(self._int_speed + dt * ev, -lim_v), lim_v)
         f_ff = self._drag * v_ref ** 2 + gn['crr'] * self.mass * self.g + self.mass * a_ref
         force = f_ff + self.mass * (gn['kv'] * ev + gn['kiv'] * self._int_speed)
+        self.last_acceleration = a_ref
         self.last = {'speed_ref': v_ref, 'lateral_error': e, 'heading_error': h,
                      'curvature_cmd': k_cmd, 'yaw_rate_cmd': r_cmd, 'roll_ref': phi_ref}
         return self._saturate(tau, force)

@@ -1,0 +1,189 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""The paper's virtual-driver method of finding steady states, and its check against trim.
+
+A closed-loop simulation (:class:`mp3_driver.controller.VirtualDriver` on the model) first
+reaches the circle (or the straight line) at ``v_start``, then raises the speed very slowly
+(``acceleration``, m/s^2) along the same path, so that every instant is quasi-steady. Roll,
+steer, steering torque, drive force, pitch and yaw rate are sampled against speed.
+
+Stepping: fixed-step RK4 (:class:`mp3_sim.integrators.RK4`, loop in CasADi) in chunks of
+``hold`` seconds with the driver's command held constant over each chunk (zero-order hold,
+default 5 ms = 5 steps of 1 ms: the driver's loops are below 2 Hz, so the hold's 2.5 ms
+mean delay costs nothing, and one CasADi call per chunk instead of per step).
+
+What the samples are: the state at the instant the measured speed crosses a sample speed.
+The ramp makes each sample lag the true steady state slightly (the loops track a moving
+reference); the residual column reports ``max |f(x, z, u)|`` at the sample, which is at least
+the ramp's own acceleration. The drive force is reported less ``m a`` (the ramp's inertia),
+so it compares with a steady state's. The lag grows with ``acceleration``: halve it to check.
+"""
+
+import math
+
+import numpy as np
+
+from mp3_sim.errors import InputError
+from mp3_sim.integrators import RK4
+from mp3_sim.simulate import initial_state
+
+ROW_KEYS = ('roll_rad', 'steer_rad', 'steering_torque_nm', 'drive_force_n', 'pitch_rad',
+            'yaw_rate_rps', 'residual')
+
+
+class QuasiSteadyResult(list):
+    """Rows (dicts like ``TrimResult.row()`` plus ``speed_mps``), with a run status.
+
+    ``status``: 'completed' | 'capsized' | 'diverged' | 'not_settled'; ``reason``: text.
+    """
+
+    def __init__(self, rows, status='completed', reason=''):
+        """Store the rows and the status."""
+        super().__init__(rows)
+        self.status = status
+        self.reason = reason
+
+
+def _pitch(model, x, z, u):
+    if 'theta3' in model.state_names:
+        return float(x[model.index('theta3')])
+    out = model.outputs(x, z if model.nz else None, u)
+    return float(out['q_full'][model.defn.coords_full.index('theta3')])
+
+
+def _row(model, speed, x, z, u, ramp_force=0.0):
+    zz = z if model.nz else None
+    f = model.f(x, zz, u)
+    row = {'speed_mps': float(speed),
+           'roll_rad': float(x[model.index('phi')]),
+           'steer_rad': float(x[model.index('delta')]),
+           'steering_torque_nm': float(u[0]), 'drive_force_n': float(u[1]) - ramp_force,
+           'pitch_rad': _pitch(model, x, z, u),
+           'yaw_rate_rps': float(x[model.index('r')]),
+           'residual': float(np.max(np.abs(f)))}
+    return row
+
+
+def quasi_steady_sweep(model, radius, v_start, v_end, acceleration=0.2, dt=1e-3,
+                       speeds=None, hold=5e-3, settle_max=30.0, settle_time=3.0,
+                       compiled=False, max_roll=1.2, max_steer=1.2, driver=None,
+                       progress=None):
+    """Steady states from v_start to v_end (m/s) on ``radius`` (m) by the virtual driver.
+
+    ``speeds``: sample speeds (m/s, default every 0.5 m/s from v_start to v_end);
+    ``acceleration`` (m/s^2): the ramp; ``dt`` (s): the RK4 step; ``hold`` (s): the
+    zero-order hold of the command; ``settle_max`` (s): the longest wait for the path
+    before the ramp, which starts once the radius error is below 1 % (0.2 m straight), the
+    roll rate below 0.01 rad/s and the speed within 0.05 m/s for ``settle_time`` (s).
+    ``compiled``: as for :class:`mp3_sim.integrators.RK4`. Returns a
+    :class:`QuasiSteadyResult`; a run that capsizes (|roll| > max_roll), passes the
+    steering lock or diverges stops there with the samples so far and says so.
+    """
+    from mp3_driver.controller import VirtualDriver
+    for name, val in (('v_start', v_start), ('v_end', v_end), ('acceleration', acceleration),
+                      ('dt', dt), ('hold', hold)):
+        if not (math.isfinite(val) and val > 0):
+            raise InputError(f'{name} {val!r}: a finite number > 0')
+    if v_end < v_start:
+        raise InputError(f'v_end {v_end} m/s < v_start {v_start} m/s: the ramp goes up')
+    if speeds is None:
+        n = int(math.floor((v_end - v_start) / 0.5 + 1e-9))
+        speeds = [v_start + 0.5 * k for k in range(n + 1)]
+        if speeds[-1] < v_end - 1e-9:
+            speeds.append(v_end)
+    speeds = sorted(float(s) for s in speeds)
+    steps = max(1, int(round(hold / dt)))
+    integ = RK4(model, chunk=steps, compiled=compiled)
+    lay = integ.layout
+    drv = driver or VirtualDriver(model, speed=v_start, radius=radius)
+    drv.set_target(speed=v_start, radius=radius)
+    big = initial_state(model, v_start)
+    i_phi, i_del = model.index('phi'), model.index('delta')
+    i_u, i_v, i_pd = model.index('u'), model.index('v'), model.index('phi_dot')
+    t, steady_for, ramping = 0.0, 0.0, False
+    rows, k_next = [], 0
+    prev = None
+    while True:
+        pose, x, z = lay.split(big)
+        u = drv.command(t, pose, x)
+        out, res = integ.run_chunk(big, [u] * steps, dt)
+        new = out[:, -1]
+        t += steps * dt
+        pose, x, z = lay.split(new)
+        bad = not np.all(np.isfinite(new)) or (model.nz and not np.all(
+            res < 1e-3 * model.total_weight()))
+        if bad:
+            return QuasiSteadyResult(rows, 'diverged', f'simulation diverged at t = {t:.3f} s')
+        if abs(x[i_phi]) > max_roll:
+            return QuasiSteadyResult(rows, 'capsized', f'|roll| {abs(x[i_phi]):.3f} rad > '
+                                     f'{max_roll} rad at t = {t:.3f} s')
+        if abs(x[i_del]) > max_steer:
+            return QuasiSteadyResult(rows, 'diverged', f'|steer| {abs(x[i_del]):.3f} rad > '
+                                     f'{max_steer} rad at t = {t:.3f} s')
+        speed = math.hypot(x[i_u], x[i_v])
+        if not ramping:
+            if math.isinf(radius):
+                path_ok = abs(pose[1]) < 0.2
+            else:
+                path_ok = abs(math.hypot(pose[0], pose[1] - radius) - abs(radius)) \
+                    < 0.01 * abs(radius)
+            ok = path_ok and abs(x[i_pd]) < 0.01 and abs(speed - v_start) < 0.05
+            steady_for = steady_for + steps * dt if ok else 0.0
+            if steady_for >= settle_time or t >= settle_max:
+                if not ok:
+                    return QuasiSteadyResult(rows, 'not_settled',
+                                             f'no steady state at {v_start} m/s within '
+                                             f'{settle_max} s')
+                ramping = True
+                drv.set_target(speed=v_end + 0.5, acceleration=acceleration)
+                prev = None
+        else:
+            # sample where the measured speed crosses a sample speed (linear in between)
+            while k_next < len(speeds) and (speed >= speeds[k_next] or
+                                            (k_next == 0 and speed > speeds[0] - 0.02)):
+                target = speeds[k_next]
+                if prev is not None and speed > target and prev[0] < target:
+                    w = (target - prev[0]) / (speed - prev[0])
+                    xs = prev[1] + w * (x - prev[1])
+                    zs = prev[2] + w * (z - prev[2])
+                    us = np.asarray(prev[3]) + w * (np.asarray(u) - np.asarray(prev[3]))
+                else:
+                    xs, zs, us = x, z, np.asarray(u)
+                # the drive force less the ramp's inertial part m a (what a steady state
+                # needs); the wheels' spin inertia (a few % of it) is left in
+                rows.append(_row(model, target, xs, zs, us,
+                                 model.vehicle.total_mass() * drv.last_acceleration))
+                if progress:
+                    progress(rows[-1])
+                k_next += 1
+            if k_next >= len(speeds):
+                return QuasiSteadyResult(rows)
+            prev = (speed, x.copy(), z.copy(), u)
+            if t > settle_max + 5.0 * (v_end - v_start + 1.0) / acceleration + 30.0:
+                return QuasiSteadyResult(rows, 'not_settled', f'speed stuck at {speed:.2f} '
+                                         'm/s')
+        big = new
+
+
+def compare_with_trim(model, radius, speeds, acceleration=0.2, dt=1e-3, **kwargs):
+    """Driver method against the direct trim solver at ``speeds`` (m/s) on ``radius`` (m).
+
+    Returns one dict per speed: ``speed_mps`` and, for each of roll, steer, steering torque,
+    drive force, pitch and yaw rate, the driver value, the trim value and the difference
+    (driver minus trim) as ``<key>_driver``, ``<key>_trim``, ``<key>_diff``.
+    """
+    from mp3_analysis.trim import sweep
+    speeds = sorted(float(s) for s in speeds)
+    qs = quasi_steady_sweep(model, radius, speeds[0], speeds[-1], acceleration=acceleration,
+                            dt=dt, speeds=speeds, **kwargs)
+    trims = sweep(model, speeds, radius)
+    out = []
+    for row, tr in zip(qs, trims):
+        ref = tr.row()
+        d = {'speed_mps': row['speed_mps'], 'trim_converged': bool(tr.converged)}
+        for key in ROW_KEYS[:-1]:
+            d[f'{key}_driver'] = row[key]
+            d[f'{key}_trim'] = ref[key]
+            d[f'{key}_diff'] = row[key] - ref[key]
+        out.append(d)
+    return out
