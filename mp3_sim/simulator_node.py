@@ -35,7 +35,8 @@ Services: ``~/reset`` (std_srvs/Trigger: back to the initial trim; the clock kee
 Parameters (``config/ros/simulator.yaml``): ``vehicle`` (name or path), ``overrides``
 (``key=value`` list), ``model`` (full | simplified), ``dt`` (s), ``publish_rate`` (Hz),
 ``real_time_factor`` (1 = paced to the wall clock, 0 = as fast as possible with ``/clock``),
-``initial_speed`` (m/s), ``compiled`` (C code, cached, instead of the CasADi virtual machine),
+``initial_speed`` (m/s), ``compiled`` (the RK4 loop in C, cached, instead of the CasADi
+virtual machine), ``compiled_model`` (the outputs and the linearization in C as well),
 ``max_roll``, ``max_steer`` (rad: capsize and steer-lock stops), ``start_paused``,
 ``diagnostics_period`` (s), ``max_catch_up`` (publish periods integrated per tick at most when
 paced; the rest is counted as overrun).
@@ -271,7 +272,9 @@ class SimulatorNode(Node):
                          '>= 0 (0: as fast as possible, with /clock)')
         speed = p.get('initial_speed', 10.0, float, lambda x: 0.5 <= x <= 100.0,
                       '0.5 .. 100 m/s')
-        compiled = p.get('compiled', False, bool)
+        compiled = p.get('compiled', False, bool, description='RK4 loop in C (cached)')
+        compiled_model = p.get('compiled_model', False, bool,
+                               description='outputs and linearization in C (cached)')
         max_roll = p.get('max_roll', 1.2, float, lambda x: 0 < x < math.pi / 2,
                          '0 .. pi/2 rad')
         max_steer = p.get('max_steer', 1.2, float, lambda x: 0 < x < math.pi / 2,
@@ -282,7 +285,8 @@ class SimulatorNode(Node):
         diag = p.get('diagnostics_period', 1.0, float, positive, '> 0 s')
         self.max_catch_up = p.get('max_catch_up', 5, int, positive, '> 0 publish periods')
 
-        model = Model(load_vehicle(vehicle, overrides or None), variant, compiled=compiled)
+        model = Model(load_vehicle(vehicle, overrides or None), variant,
+                      compiled=compiled_model)
         chunk = max(1, int(round(1.0 / (rate * dt))))
         self.core = SimCore(model, speed, dt, chunk, compiled, max_roll, max_steer, limits)
         self.period = chunk * dt          # simulated time per publish (s)

@@ -8,7 +8,8 @@
     publish_rate: 100.0         # Hz; one publish every round(1/(rate dt)) steps
     real_time_factor: 1.0       # 1 = paced to the wall clock; 0 = as fast as possible + /clock
     initial_speed: 10.0         # m/s, start from the straight-running trim
-    compiled: false             # C code (cached under $MP3_STABILITY_CACHE) instead of the VM
+    compiled: false             # RK4 loop in C (cached under $MP3_STABILITY_CACHE), not the VM
+    compiled_model: false       # outputs and linearization in C too (a longer first compile)
     max_roll: 1.2               # rad: capsize stop
     max_steer: 1.2              # rad: steering-lock stop
     max_steering_torque: 500.0  # N m: larger inputs are dropped and counted
