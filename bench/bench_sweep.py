@@ -1,6 +1,6 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""Eigen sweeps: 100 speeds of trim + exact Jacobian + eigenvalues (CasADi virtual machine)."""
+"""Eigen sweeps: 100 speeds of trim + exact Jacobian + eigenvalues (VM and compiled C)."""
 
 import numpy as np
 
@@ -13,12 +13,16 @@ from mp3_sim.vehicle_params import load_vehicle
 def run(args):
     # A 100 m turn has no steady state past ~33 m/s within the 40 deg lean limit
     # (atan(v^2/gR)), so the turning sweep stops at 30 m/s.
-    for name, variant, radius, top in (('mp3', 'full', np.inf, 50.0),
-                                       ('mp3', 'simplified', np.inf, 50.0),
-                                       ('mp3', 'simplified', 100.0, 30.0)):
-        speeds = np.linspace(1.0, top, 100)
-        model = Model(load_vehicle(name), variant, compiled=False)
-        med, spread, _ = measure(lambda: EigenSweep(model, speeds, radius),
-                                 repeat=max(3, args.repeat // 2), min_time=0.0)
-        where = 'straight' if np.isinf(radius) else f'R={radius:g} m'
-        report(f'{name} {variant} {where}, 100 speeds', med, spread)
+    for compiled in (False, True):
+        label = 'compiled' if compiled else 'VM'
+        for name, variant, radius, top in (('mp3', 'full', np.inf, 50.0),
+                                           ('mp3', 'full', 13.0, 10.4),
+                                           ('mp3', 'simplified', np.inf, 50.0),
+                                           ('mp3', 'simplified', 100.0, 28.0)):
+            speeds = np.linspace(1.0, top, 100)
+            model = Model(load_vehicle(name), variant, compiled=compiled)
+            model.functions()   # a compile is not part of the sweep time
+            med, spread, _ = measure(lambda: EigenSweep(model, speeds, radius),
+                                     repeat=max(3, args.repeat // 2), min_time=0.0)
+            where = 'straight' if np.isinf(radius) else f'R={radius:g} m'
+            report(f'{name} {variant} {where}, 100 speeds ({label})', med, spread)
