@@ -1,0 +1,256 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""``analysis`` node: the paper's method on the live system, logged to one MCAP file.
+
+For each speed of ``speeds`` (m/s) it commands the virtual driver (``driver/command``,
+geometry_msgs/Twist: linear.x speed, angular.z curvature 1/R), waits for a steady state on
+``joint_states`` (over the last ``settle_window`` s: the speed within ``speed_tolerance`` m/s
+of the target and its spread below it, and the spread of every angular rate but the wheel
+spins below ``rate_tolerance`` rad/s; at most ``settle_timeout`` s, then it goes on and
+marks the point ``steady: false``), calls the simulator's ``simulator/linearize``
+(std_srvs/Trigger) and records the result.
+
+Everything goes to ``output`` (.mcap, :class:`mp3_analysis.mcap_log.McapLogger`): every topic
+under the node's namespace (default ``/mp3``, found on the graph every second), ``/clock``
+and ``/diagnostics`` (:class:`~mp3_analysis.mcap_log.TopicRecorder`, log time = the node
+clock, i.e. simulated time with ``use_sim_time``); the node's parameters as a
+``ros__parameters`` YAML attachment; and the results on the JSON channel
+``/mp3/analysis/eigen`` (``<namespace>/analysis/eigen``): ``speed_mps``, ``radius_m`` (null =
+straight), ``target_speed_mps``, ``steady``, ``refined``, ``state`` {name: value},
+``inputs``, ``eigenvalues`` [{re, im, mode}] (1/s), ``sim_time_s``.
+
+Parameters (``config/ros/analysis.yaml``): ``vehicle``, ``model`` (recorded as metadata),
+``speeds`` (m/s), ``radius`` (m, 0 = straight), ``output``, ``exit_when_done``,
+``settle_window`` (s), ``speed_tolerance`` (m/s), ``rate_tolerance`` (rad/s),
+``settle_timeout`` (s), ``command_period`` (s: the target is re-sent this often).
+"""
+
+import collections
+import json
+import math
+
+from geometry_msgs.msg import Twist
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
+
+from mp3_driver.node_common import DEFAULT_NAMESPACE, one_of, Params, positive, run
+from mp3_sim.errors import InputError
+
+EIGEN_SCHEMA = {
+    'title': 'mp3_stability/AnalysisEigen',
+    'type': 'object',
+    'properties': {
+        'speed_mps': {'type': 'number'}, 'radius_m': {'type': ['number', 'null']},
+        'target_speed_mps': {'type': 'number'}, 'steady': {'type': 'boolean'},
+        'refined': {'type': 'boolean'}, 'state': {'type': 'object'},
+        'inputs': {'type': 'object'}, 'sim_time_s': {'type': 'number'},
+        'eigenvalues': {'type': 'array', 'items': {
+            'type': 'object', 'properties': {'re': {'type': 'number'},
+                                             'im': {'type': 'number'},
+                                             'mode': {'type': 'string'}}}},
+    },
+    'required': ['speed_mps', 'radius_m', 'state', 'eigenvalues'],
+}
+
+
+class SteadyDetector:
+    """Residual test on joint states: speed and angular rates steady over a time window."""
+
+    def __init__(self, window, speed_tol, rate_tol):
+        """``window`` (s), ``speed_tol`` (m/s), ``rate_tol`` (rad/s)."""
+        self.window, self.speed_tol, self.rate_tol = window, speed_tol, rate_tol
+        self.samples = collections.deque()
+
+    def clear(self):
+        """Forget the samples (a new target)."""
+        self.samples.clear()
+
+    def add(self, t, names, velocity):
+        """Add a joint-state sample at time ``t`` (s)."""
+        vel = dict(zip(names, velocity))
+        speed = math.hypot(vel.get('x', 0.0), vel.get('y', 0.0))
+        rates = tuple(v for n, v in sorted(vel.items())
+                      if n not in ('x', 'y') and not n.startswith('chi'))
+        if self.samples and t < self.samples[-1][0]:
+            self.clear()                  # time went back: start again
+        self.samples.append((t, speed, rates))
+        while self.samples and self.samples[0][0] < t - 2 * self.window:
+            self.samples.popleft()
+
+    def steady(self, target):
+        """Return True when the last ``window`` s are steady at ``target`` speed (m/s)."""
+        if not self.samples:
+            return False
+        t_end = self.samples[-1][0]
+        win = [s for s in self.samples if s[0] >= t_end - self.window]
+        if t_end - self.samples[0][0] < self.window or len(win) < 3:
+            return False
+        speeds = [s[1] for s in win]
+        if max(abs(v - target) for v in speeds) > self.speed_tol:
+            return False
+        if max(speeds) - min(speeds) > self.speed_tol:
+            return False
+        for k in range(len(win[0][2])):
+            col = [s[2][k] for s in win]
+            if max(col) - min(col) > self.rate_tol:
+                return False
+        return True
+
+
+class AnalysisNode(Node):
+    """Speed sweep with live linearization; see the module docstring."""
+
+    NODE_NAME = 'analysis'
+
+    def __init__(self, **kwargs):
+        """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
+        from mp3_analysis.mcap_log import McapLogger
+
+        kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
+        super().__init__(self.NODE_NAME, **kwargs)
+        p = Params(self)
+        self.vehicle = p.get('vehicle', 'mp3', str, lambda s: bool(s), 'a vehicle name or path')
+        self.variant = p.get('model', 'full', str, one_of('full', 'simplified'),
+                             'full, simplified')
+        self.speeds = p.get('speeds', [10.0, 20.0], 'float_list',
+                            lambda v: bool(v) and all(0 < s <= 100 for s in v),
+                            'one or more speeds in 0 .. 100 m/s')
+        self.radius = p.get('radius', 0.0, float, lambda x: x == 0 or abs(x) >= 2.0,
+                            '0 (straight) or |R| >= 2 m')
+        output = p.get('output', 'analysis.mcap', str, lambda s: s.endswith('.mcap'),
+                       'a path ending in .mcap')
+        self.exit_when_done = p.get('exit_when_done', True, bool)
+        window = p.get('settle_window', 1.0, float, positive, '> 0 s')
+        speed_tol = p.get('speed_tolerance', 0.05, float, positive, '> 0 m/s')
+        rate_tol = p.get('rate_tolerance', 0.01, float, positive, '> 0 rad/s')
+        self.timeout = p.get('settle_timeout', 60.0, float, positive, '> 0 s')
+        period = p.get('command_period', 0.5, float, positive, '> 0 s')
+        try:
+            self.logger = McapLogger(output)
+        except OSError as exc:
+            raise InputError(f'cannot write {output}: {exc.strerror}',
+                             where="parameter 'output'") from None
+        self.logger.attach_parameters(self.get_fully_qualified_name(), {
+            name: par.value for name, par in self._parameters.items()})
+        self.logger.add_metadata('analysis', {'vehicle': self.vehicle, 'model': self.variant,
+                                              'speeds': self.speeds, 'radius': self.radius})
+        self.detector = SteadyDetector(window, speed_tol, rate_tol)
+        self.results = []
+        self.finished = False
+        self.index = 0                # speed being analysed
+        self.pending = None           # linearize future
+        self.t_start = None           # node-clock time the current target was set (s)
+        ns = self.get_namespace().rstrip('/')
+        self.eigen_topic = f'{ns}/analysis/eigen'
+        self.recorders = {}
+        self.cmd_pub = self.create_publisher(Twist, 'driver/command', 10)
+        self.create_subscription(JointState, 'joint_states', self.on_joints, 10)
+        self.client = self.create_client(Trigger, 'simulator/linearize')
+        self._discover_timer = self.create_timer(1.0, self.discover)
+        self._cmd_timer = self.create_timer(period, self.send_command)
+        self.discover()
+        self.get_logger().info(f'analysis: {len(self.speeds)} speeds, radius '
+                               f'{self.radius or "straight"}, into {output}')
+
+    def _now(self):
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    # --- recording ------------------------------------------------------------------------
+    def discover(self):
+        """Record every topic under the namespace, /clock and /diagnostics (once each)."""
+        from mp3_analysis.mcap_log import TopicRecorder
+
+        if self.logger.closed:
+            return
+        ns = self.get_namespace().rstrip('/') + '/'
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self.recorders or not types:
+                continue
+            if topic.startswith(ns) or topic in ('/clock', '/diagnostics'):
+                self.recorders[topic] = TopicRecorder(self, self.logger, [],
+                                                      types={topic: types[0]},
+                                                      discovery_period=0)
+
+    # --- sweep ------------------------------------------------------------------------------
+    @property
+    def target(self):
+        """Current target speed (m/s), or None when done."""
+        return self.speeds[self.index] if self.index < len(self.speeds) else None
+
+    def send_command(self):
+        """(Re-)send the current target to the virtual driver."""
+        if self.target is None:
+            return
+        msg = Twist()
+        msg.linear.x = float(self.target)
+        msg.angular.z = 0.0 if self.radius == 0 else 1.0 / self.radius
+        self.cmd_pub.publish(msg)
+
+    def on_joints(self, msg):
+        """Feed the steady-state test; linearize when steady (or after the timeout)."""
+        if self.target is None or self.pending is not None:
+            return
+        now = self._now()
+        if self.t_start is None:
+            self.t_start = now
+            self.detector.clear()
+            self.send_command()
+        self.detector.add(now, msg.name, msg.velocity)
+        steady = self.detector.steady(self.target)
+        if steady or now - self.t_start > self.timeout:
+            if not self.client.service_is_ready():
+                return
+            self.pending = self.client.call_async(Trigger.Request())
+            self.pending.add_done_callback(lambda f, s=steady: self.on_linearized(f, s))
+
+    def on_linearized(self, future, steady):
+        """Record one result on the JSON channel and move to the next speed."""
+        resp = future.result()
+        target = self.target
+        if resp is None or not resp.success:
+            self.get_logger().error(f'linearize failed at {target} m/s: '
+                                    f'{resp.message if resp else "no response"}')
+            res = {'error': resp.message if resp else 'no response'}
+        else:
+            res = json.loads(resp.message)
+        res.update(target_speed_mps=target, steady=bool(steady))
+        res.setdefault('radius_m', None if self.radius == 0 else self.radius)
+        res.setdefault('speed_mps', target)
+        res.setdefault('state', {})
+        res.setdefault('eigenvalues', [])
+        self.logger.write_json(self.eigen_topic, res, max(0, self.get_clock().now().nanoseconds),
+                               schema=EIGEN_SCHEMA)
+        self.results.append(res)
+        modes = {e['mode']: e for e in res['eigenvalues'] if e['im'] >= 0}
+        weave = modes.get('weave')
+        self.get_logger().info(
+            f'{target} m/s: {"steady" if steady else "NOT steady (timeout)"}, weave '
+            + (f'{weave["re"]:.4f} {weave["im"]:+.4f}j' if weave else 'none'))
+        self.index += 1
+        self.t_start = None
+        self.pending = None
+        if self.target is None:
+            self.logger.flush()
+            self.get_logger().info(f'analysis done: {len(self.results)} points')
+            if self.exit_when_done:
+                self.finished = True
+        else:
+            self.send_command()
+
+    def close(self):
+        """Stop recording and close the MCAP file (called before the node is destroyed)."""
+        for timer in (self._discover_timer, self._cmd_timer):
+            self.destroy_timer(timer)
+        for rec in self.recorders.values():
+            rec.stop()
+        self.logger.close()
+
+
+def main(argv=None):
+    """Entry point of ``ros2 run mp3_stability analysis``."""
+    return run(AnalysisNode, argv)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

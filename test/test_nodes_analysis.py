@@ -1,0 +1,68 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""End to end: simulator + virtual_driver + analysis (in process, on /clock) into MCAP."""
+
+import json
+
+import pytest
+
+from conftest import spin_until
+
+pytestmark = pytest.mark.ros
+
+
+def test_analysis_sweep_into_mcap_matches_eigen(ros_context, executor, tmp_path):
+    from mcap.reader import make_reader
+    from rclpy.parameter import Parameter
+
+    from mp3_analysis.analysis_node import AnalysisNode
+    from mp3_analysis.stability import EigenSweep
+    from mp3_driver.driver_node import DriverNode
+    from mp3_sim.simulator_node import SimulatorNode
+
+    def params(**kw):
+        return [Parameter(k, value=v) for k, v in kw.items()]
+
+    out = tmp_path / 'analysis.mcap'
+    sim = SimulatorNode(context=ros_context, parameter_overrides=params(
+        model='simplified', real_time_factor=0.0, initial_speed=10.0, compiled=True))
+    drv = DriverNode(context=ros_context, parameter_overrides=params(
+        model='simplified', speed=10.0, use_sim_time=True))
+    ana = AnalysisNode(context=ros_context, parameter_overrides=params(
+        model='simplified', speeds=[10.0, 20.0], output=str(out), use_sim_time=True,
+        settle_timeout=40.0))
+    for n in (sim, drv, ana):
+        executor.add_node(n)
+    assert spin_until(executor, lambda: ana.finished or sim.core.stopped,
+                      max_spins=400000, step=0.0)
+    assert not sim.core.stopped, sim.core.reason
+    ana.close()
+    assert [r['target_speed_mps'] for r in ana.results] == [10.0, 20.0]
+    assert all(r['steady'] and r['refined'] for r in ana.results)
+
+    ref = EigenSweep(sim.core.model, [10.0, 20.0])
+    topics, results, attachments = set(), [], []
+    with open(out, 'rb') as f:
+        reader = make_reader(f)
+        for _schema, channel, message in reader.iter_messages():
+            topics.add(channel.topic)
+            if channel.topic == '/mp3/analysis/eigen':
+                assert channel.message_encoding == 'json'
+                results.append(json.loads(message.data))
+        f.seek(0)
+        attachments = [a.name for a in make_reader(f).iter_attachments()]
+    for t in ('/mp3/joint_states', '/mp3/model_state', '/mp3/odom', '/mp3/steering_torque',
+              '/mp3/drive_force', '/mp3/tyre/rear', '/mp3/tyre/left', '/mp3/tyre/right',
+              '/mp3/driver/command', '/clock', '/diagnostics', '/mp3/analysis/eigen'):
+        assert t in topics, (t, sorted(topics))
+    assert any('parameters' in a for a in attachments)
+    assert len(results) == 2
+    for k, res in enumerate(results):
+        assert {'speed_mps', 'radius_m', 'state', 'eigenvalues'} <= set(res)
+        assert res['radius_m'] is None and abs(res['speed_mps'] - [10, 20][k]) < 0.06
+        for mode in ('weave', 'wobble'):
+            want = [lam for lam, lab, _v in ref.per_speed[k] if lab == mode
+                    and lam.imag > 0][0]
+            got = [complex(e['re'], e['im']) for e in res['eigenvalues']
+                   if e['mode'] == mode and e['im'] > 0][0]
+            assert abs(got - want) <= 0.05 * abs(want), (k, mode, got, want)
