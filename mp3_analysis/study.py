@@ -97,6 +97,31 @@ class Study:
                                            radius)
         return self.results[key]
 
+    def driver_method(self, name, radius=13.0):
+        """Run the paper's virtual-driver method against the trim solver (simplified model).
+
+        Closed-loop simulation, settled on the circle at low speed, then a 0.2 m/s^2 ramp
+        (mp3_analysis.driver_method); rows of driver and trim values at the sample speeds.
+        """
+        key = ('driver', name, radius)
+        if key not in self.results:
+            from mp3_analysis.driver_method import compare_with_trim
+            from mp3_sim.codegen import compiler
+            t0 = time.perf_counter()
+            top = turn_speed_limit(radius)
+            speeds = [4.0, 6.0, 8.0] if self.quick else \
+                [float(v) for v in np.arange(4.0, min(10.0, top) + 1e-9, 1.0)]
+            try:
+                rows = compare_with_trim(self.model(name, 'simplified'), radius, speeds,
+                                         compiled=compiler() is not None)
+            except Exception as exc:   # reported, never silently dropped
+                self.log(f'  virtual-driver method failed for {name}: {exc}')
+                rows = []
+            self.results[key] = rows
+            self.log(f'  {name} virtual driver R={radius:g}: {len(rows)} speeds in '
+                     f'{time.perf_counter() - t0:.1f} s')
+        return self.results[key]
+
     # ---- figures ---------------------------------------------------------------------
     def _save(self, fig, stem, caption, rows, fields):
         import matplotlib.pyplot as plt
@@ -123,6 +148,17 @@ class Study:
             a1.plot(v, [-math.degrees(x['roll_rad']) for x in r], style, label=label)
             a2.plot(v, [math.degrees(x['steer_rad']) for x in r], style, label=label)
             b1.plot(v, [x['steering_torque_nm'] for x in r], style, label=label)
+            if variant == 'simplified':
+                drv = self.driver_method(name)
+                if drv:
+                    dv = [d['speed_mps'] for d in drv]
+                    mk = dict(marker='o', ls='none', ms=4, mfc='none')
+                    a1.plot(dv, [-math.degrees(d['roll_rad_driver']) for d in drv], **mk,
+                            label=f'{label}, virtual driver')
+                    a2.plot(dv, [math.degrees(d['steer_rad_driver']) for d in drv], **mk,
+                            label=f'{label}, virtual driver')
+                    b1.plot(dv, [d['steering_torque_nm_driver'] for d in drv], **mk,
+                            label=f'{label}, virtual driver')
             for t in trims:
                 rows.append(dict(vehicle=name, model=variant, radius_m=13.0,
                                  speed_mps=t.speed, converged=t.converged, **t.row()))
@@ -342,6 +378,22 @@ class Study:
         notes = [c['note'] for c in conclusions if c['note']]
         if notes:
             lines += [''] + [f'- {n}' for n in notes]
+        lines += ['', '## Steady states two ways: trim solver and virtual driver', '',
+                  'R = 13 m, simplified models. The virtual driver (the paper\'s method) '
+                  'settles on the circle at 4 m/s and accelerates at 0.2 m/s^2; the trim '
+                  'solver solves the steady-state equations directly (Newton, exact '
+                  'Jacobian). Differences are driver minus trim.', '',
+                  '| vehicle | speed (m/s) | roll diff (deg) | steer driver / trim (deg) | '
+                  'steering torque driver / trim (N m) |', '|---|---|---|---|---|']
+        for name, _label in VEHICLES:
+            for d in self.results.get(('driver', name, 13.0), []):
+                lines.append(
+                    f"| {name} | {d['speed_mps']:g} | {math.degrees(d['roll_rad_diff']):+.2f} | "
+                    f"{math.degrees(d['steer_rad_driver']):.2f} / "
+                    f"{math.degrees(d['steer_rad_trim']):.2f} | "
+                    f"{d['steering_torque_nm_driver']:.1f} / {d['steering_torque_nm_trim']:.1f} |")
+        lines += ['', 'The virtual driver samples a slow ramp, so it trails the steady state '
+                  'slightly: the differences grow with speed and with the ramp rate.']
         lines += ['', 'The parameter sets are estimates (see config/vehicles/*.yaml): where a '
                   'conclusion does not hold, it does not hold *for these numbers*; the '
                   'paper used Piaggio data that are not public.', '', '## Figures', '']
