@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """Simulator node through ROS: CPU use at 1 kHz real time, as-fast-as-possible real-time factor.
 
-In process, one SingleThreadedExecutor, the RK4 loop compiled (first run compiles it into
-``$MP3_STABILITY_CACHE``), outputs on the virtual machine, publishing at 100 Hz. CPU use is
+In process, one SingleThreadedExecutor, the RK4 loop and the model's outputs compiled
+(``compiled`` and ``compiled_model``; the first run compiles into ``$MP3_STABILITY_CACHE``),
+publishing at 100 Hz. CPU use is
 ``time.process_time`` over a wall interval (100 % = one core); the real-time factor is the
 simulated time over the wall time with ``real_time_factor`` 0 (publishing ``/clock``).
 """
@@ -22,7 +23,8 @@ def _node(ctx, variant, rtf):
     from mp3_sim.simulator_node import SimulatorNode
 
     params = {'model': variant, 'real_time_factor': rtf, 'initial_speed': 10.0,
-              'compiled': True, 'dt': 0.001, 'publish_rate': 100.0}
+              'compiled': True, 'compiled_model': True, 'dt': 0.001,
+              'publish_rate': 100.0}
     return SimulatorNode(context=ctx, parameter_overrides=[Parameter(k, value=v)
                                                            for k, v in params.items()])
 
