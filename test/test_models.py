@@ -139,8 +139,9 @@ def test_four_link_follows_roll_on_level_ground():
 def test_steady_turns_mirror_left_and_right():
     v = load_vehicle('mp3')
     m = Model(v, 'simplified', compiled=False, tyres=_symmetric_tyres(v))
-    left = sweep(m, [6.0, 8.0], radius=13.0)
-    right = sweep(m, [6.0, 8.0], radius=-13.0)
+    speeds = [4.0, 6.0, 8.0, 10.0]
+    left = sweep(m, speeds, radius=13.0)
+    right = sweep(m, speeds, radius=-13.0)
     for a, b in zip(left, right):
         assert a.converged and b.converged
         ra, rb = a.row(), b.row()
