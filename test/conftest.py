@@ -57,6 +57,34 @@ def executor(ros_context):
         ex.shutdown()
 
 
+def ros2_run_executable(name):
+    """Path of executable ``name`` found as `ros2 run mp3_stability NAME` finds it."""
+    import pytest as _pytest
+    from ament_index_python.packages import get_package_prefix, PackageNotFoundError
+
+    try:
+        prefix = get_package_prefix('mp3_stability')
+    except PackageNotFoundError:
+        _pytest.fail('mp3_stability is not in the ament index: run `make build` first')
+    path = os.path.join(prefix, 'lib', 'mp3_stability', name)
+    if not os.access(path, os.X_OK):
+        _pytest.fail(f'{path} missing: run `make build` after adding the entry point')
+    return path
+
+
+def wait_for_line(proc, needle, limit=60.0):
+    """Read a child's stderr until a line contains ``needle``; return what was read."""
+    import select
+    import time
+
+    seen, end = '', time.monotonic() + limit
+    while needle not in seen and time.monotonic() < end and proc.poll() is None:
+        ready, _w, _x = select.select([proc.stderr], [], [], 0.5)
+        if ready:
+            seen += os.read(proc.stderr.fileno(), 65536).decode(errors='replace')
+    return seen
+
+
 def spin_until(executor, predicate, max_spins=400, step=0.05):
     """Spin until ``predicate()`` is true; return its final value (no timing assertions)."""
     for _ in range(max_spins):

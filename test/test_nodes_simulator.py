@@ -4,14 +4,14 @@
 
 import json
 import math
-import os
 import signal
 import subprocess
 
 import numpy as np
 import pytest
 
-from conftest import spin_until
+from conftest import ros2_run_executable as _exe, spin_until
+from conftest import wait_for_line as _wait_for_line
 
 pytestmark = pytest.mark.ros
 
@@ -154,21 +154,7 @@ def test_replayed_inputs_give_the_same_trajectory(ros_context, executor):
     assert abs(sims[0].core.value('phi')) > 0     # the inputs did something
 
 
-def _exe(name):
-    from ament_index_python.packages import get_package_prefix, PackageNotFoundError
-
-    try:
-        prefix = get_package_prefix('mp3_stability')
-    except PackageNotFoundError:
-        pytest.fail('mp3_stability is not in the ament index: run `make build` first')
-    path = os.path.join(prefix, 'lib', 'mp3_stability', name)
-    if not os.access(path, os.X_OK):
-        pytest.fail(f'{path} missing: run `make build` after adding the entry point')
-    return path
-
-
 def test_simulator_executable_starts_and_exits_cleanly_on_sigint():
-    from test_rider_input_exe import _wait_for_line
 
     proc = subprocess.Popen([_exe('simulator'), '--ros-args', '-p', 'model:=simplified'],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)

@@ -3,39 +3,15 @@
 """The node executables, found as `ros2 run` finds them, start and stop cleanly."""
 
 import os
-import select
 import signal
 import subprocess
-import time
 
 import pytest
 
 from conftest import REPO
+from conftest import ros2_run_executable as _exe, wait_for_line as _wait_for_line
 
 pytestmark = pytest.mark.ros
-
-
-def _exe(name):
-    from ament_index_python.packages import get_package_prefix, PackageNotFoundError
-
-    try:
-        prefix = get_package_prefix('mp3_stability')
-    except PackageNotFoundError:
-        pytest.fail('mp3_stability is not in the ament index: run `make build` first')
-    path = os.path.join(prefix, 'lib', 'mp3_stability', name)
-    if not os.access(path, os.X_OK):
-        pytest.fail(f'{path} missing: run `make build` after adding the entry point')
-    return path
-
-
-def _wait_for_line(proc, needle, limit=60.0):
-    """Read stderr until a line contains ``needle``; return everything read (bounded wait)."""
-    seen, end = '', time.monotonic() + limit
-    while needle not in seen and time.monotonic() < end and proc.poll() is None:
-        ready, _w, _x = select.select([proc.stderr], [], [], 0.5)
-        if ready:
-            seen += os.read(proc.stderr.fileno(), 65536).decode(errors='replace')
-    return seen
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
