@@ -38,6 +38,6 @@ def run(args):
         big = lay.pack(np.zeros(lay.npose), x, z)
         steps = np.tile(u, (integ.chunk, 1))
         med, spread, _ = measure(lambda: integ.run_chunk(big, steps, 1e-3),
-                                 repeat=max(3, args.repeat // 2), min_time=0.0)
+                                 repeat=args.repeat, min_time=0.5)
         report(f'mp3 full: RK4 1 ms, 1 s of motion ({label})', med, spread,
                extra=f'real-time factor {1.0 / med:.1f}')

@@ -42,11 +42,28 @@ def compiler():
     return shutil.which(os.environ.get('CC', 'gcc')) or shutil.which('cc')
 
 
+def _cpu_signature():
+    """The CPU's model and feature flags: code built with -march=native runs only there."""
+    try:
+        with open('/proc/cpuinfo') as fh:
+            lines = [ln for ln in fh if ln.startswith(('model name', 'flags', 'Features'))]
+        return ''.join(sorted(set(lines)))
+    except OSError:
+        import platform
+        return platform.machine() + platform.processor()
+
+
 def structure_key(functions, flags=DEFAULT_FLAGS):
-    """Hash of the functions' structure, CasADi version and flags (16 hex digits)."""
+    """Hash of the functions' structure, CasADi version and flags (16 hex digits).
+
+    With ``-march=native`` the CPU's features enter the key too, so a cache folder shared
+    between machines never hands one machine another's instructions.
+    """
     h = hashlib.sha256()
     h.update(ca.__version__.encode())
     h.update(' '.join(flags).encode())
+    if any('native' in f for f in flags):
+        h.update(_cpu_signature().encode())
     for f in functions:
         h.update(f.name().encode())
         h.update(f.serialize().encode())

@@ -23,7 +23,10 @@ import numpy as np
 from mp3_sim.codegen import compile_functions
 
 SPIN_PREFIX = 'chi'
-LOOP_FLAGS = ('-O3', '-fPIC', '-shared', '-fno-math-errno')
+# The loop's C is small (it calls f): -O3 and this CPU's instruction set cost seconds of
+# compile and buy ~40 % speed (RK4 real-time factor 40 -> 55 for the full three-wheeler);
+# the cache key then includes the CPU (mp3_sim.codegen).
+LOOP_FLAGS = ('-O3', '-march=native', '-fPIC', '-shared', '-fno-math-errno')
 
 
 class Layout:
@@ -136,7 +139,6 @@ class RK4:
         self.step = step
         self.loop = loop
         if compiled:
-            # The loop's C is small (it calls f), so -O3 costs seconds and buys ~30 % speed.
             lib = compile_functions(f'mp3_sim_{model.name}_{self.chunk}', [step, loop],
                                     flags=LOOP_FLAGS)
             self.step, self.loop = lib[step.name()], lib[loop.name()]
