@@ -43,7 +43,7 @@ def compiler():
 
 
 def _cpu_signature():
-    """The CPU's model and feature flags: code built with -march=native runs only there."""
+    """Return the CPU's model and feature flags (code built with -march=native runs only there)."""
     try:
         with open('/proc/cpuinfo') as fh:
             lines = [ln for ln in fh if ln.startswith(('model name', 'flags', 'Features'))]
