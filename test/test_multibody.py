@@ -55,3 +55,32 @@ def test_joint_chain_angular_velocities_equal_the_rotation_derivative(name, vari
             assert np.max(np.abs(d)) <= 1e-12 * max(1.0, np.max(np.abs(w))), body.name
         checked += 1
     assert checked >= 6
+
+
+def test_four_link_keeps_the_steering_tubes_parallel_to_the_head():
+    # Parallelogram: for any roll, pitch and arm angle, both outer tubes keep the main
+    # body's orientation (they translate), and their axes stay parallel to the steering head.
+    vehicle = load_vehicle('mp3')
+    builder = _Builder(vehicle, 'full', tyre_adapter.load_vehicle_tyres(vehicle), None)
+    builder.build()
+    bodies = {b.name: b for b in builder.sys.bodies}
+    main = bodies['main_body'].rot
+    q = builder.sys.q
+    p = builder.P.vector()
+    fun = ca.Function('r', [q, p], [bodies['tube_left'].rot - main,
+                                    bodies['tube_right'].rot - main,
+                                    bodies['tube_left'].com - bodies['tube_right'].com])
+    rng = np.random.default_rng(2)
+    pv = builder.P.values(vehicle, builder.tyres)
+    spans = []
+    for _ in range(10):
+        qv = rng.uniform(-0.5, 0.5, size=q.numel())
+        dl, dr, sep = (np.array(a) for a in fun(qv, pv))
+        assert np.max(np.abs(dl)) < 1e-14 and np.max(np.abs(dr)) < 1e-14
+        spans.append(sep.ravel())
+    spans = np.array(spans)
+    # the rigid arms keep the tubes 2b apart (b = track/2 - tube_offset) while turning:
+    # the separation's length is constant and its direction follows beta
+    two_b = vehicle.get('track') - 2 * vehicle.get('four_link.tube_offset')
+    np.testing.assert_allclose(np.linalg.norm(spans, axis=1), two_b, rtol=1e-12)
+    assert np.ptp(spans[:, 2]) > 0.05

@@ -80,3 +80,23 @@ def test_closed_loop_straight_stays_up_and_tracks_speed(ros_context, executor):
     assert abs(sim.core.big[1]) < 0.5                 # on the line y = 0
     assert drv.commands > 100 and all(math.isfinite(v) for v in drv.last)
     assert not any(sim.core.dropped.values())
+
+
+@pytest.mark.parametrize('radius', [13.0, -13.0])
+def test_closed_loop_on_a_circle_tracks_the_radius(ros_context, executor, radius):
+    # The driver's circle starts at the vehicle's initial pose (origin, heading +x), so its
+    # centre is (0, R): R > 0 turns left.
+    sim, drv = _nodes(ros_context, sim_params={'initial_speed': 6.0},
+                      drv_params={'speed': 6.0, 'radius': radius})
+    for n in (sim, drv):
+        executor.add_node(n)
+    assert spin_until(executor, lambda: sim.core.t > 14.0 or sim.core.stopped,
+                      max_spins=400000, step=0.0)
+    assert sim.core.status == 'running', sim.core.reason
+    x, y = sim.core.big[0], sim.core.big[1]
+    dist = math.hypot(x, y - radius)
+    assert abs(dist - abs(radius)) < 0.02 * abs(radius), dist
+    assert abs(sim.core.speed() - 6.0) < 0.1
+    # leaning into the turn: left turn leans left (negative roll), and vice versa
+    assert sim.core.value('phi') * radius < 0
+    assert np.sign(sim.core.value('r')) == np.sign(radius)
