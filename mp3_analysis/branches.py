@@ -32,6 +32,8 @@ Vectors should be given in comparable units (``normalise``): for a mechanical st
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from mp3_sim.modes import conjugates
+
 AMBIGUITY_MARGIN = 0.1   # cost gap to the next candidate below which a match is ambiguous
 FAST_MOVE = 0.3          # relative eigenvalue change per step above which the step is halved
 DISTINCT = 0.5           # candidates more similar than this to each other are one object
@@ -54,7 +56,7 @@ class Snapshot:
         self.payload = payload
         n = self.lam.size
         w = normalise(self.lam, self.vec) if normalise else self.vec
-        self.partner = _partners(self.lam)
+        self.partner = conjugates(self.lam)
         upper = np.flatnonzero(self.lam.imag > 0)
         real = np.flatnonzero(self.partner < 0)
         basis = np.zeros((w.shape[0], n))
@@ -84,20 +86,6 @@ class Snapshot:
         if self._self_similarity is None:
             self._self_similarity = similarity(self, self)
         return self._self_similarity
-
-
-def _partners(lam):
-    """Index of each root's complex conjugate (-1 for real roots).
-
-    LAPACK returns the conjugates of a real matrix exactly; each upper root is paired with
-    the nearest conjugate of the lower roots (Hungarian, robust to any ordering).
-    """
-    out = np.full(lam.size, -1)
-    up, low = np.flatnonzero(lam.imag > 0), np.flatnonzero(lam.imag < 0)
-    if up.size:
-        r, c = linear_sum_assignment(np.abs(lam[up][:, None] - np.conj(lam[low])[None, :]))
-        out[up[r]], out[low[c]] = low[c], up[r]
-    return out
 
 
 def _columns_unit(x):

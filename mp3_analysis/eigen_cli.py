@@ -3,8 +3,9 @@
 """Sub-commands `eigen`, `events`, `critical` and `trim` (docs/contracts.md).
 
 `eigen` prints one row per real root or complex pair and speed, with the mode name and the
-``branch`` id (one root followed in speed); `events` the merges, splits, near-crossings and
-character exchanges of the branches; `critical` each named branch's stability changes.
+``branch`` id (one root followed in speed); `events` the branches' merges, splits and
+near-crossings and the modes' changes of branch (exchange, appear, vanish); `critical` where
+each mode changes stability.
 """
 
 import math
@@ -15,14 +16,14 @@ from mp3_sim.steering_torque import PARTS, decomposition_rows
 from mp3_analysis.cli_common import (add_vehicle_args, load_model, parse_radius, parse_speeds,
                                      progress_printer, write_rows)
 from mp3_analysis.driver_method import quasi_steady_sweep
-from mp3_analysis.modes import MAIN as MAIN_MODES
+from mp3_sim.modes import MAIN as MAIN_MODES
 from mp3_analysis.stability import EigenSweep
 from mp3_sim.trim import sweep as trim_sweep
 
 EIGEN_FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'mode', 'branch', 're', 'im',
-                'freq_hz', 'damping_ratio']
+                'freq_hz', 'damping_ratio', 'out_of_plane', 'content']
 EVENT_FIELDS = ['vehicle', 'model', 'radius_m', 'kind', 'speed_mps', 'branches', 'modes', 're',
-                'im', 'from_kind', 'to_kind']
+                'im', 'detail']
 CRITICAL_FIELDS = ['mode', 'branch', 'speed_mps', 'direction', 'freq_hz']
 TRIM_FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'roll_rad', 'steer_rad',
                'steering_torque_nm', 'drive_force_n', 'pitch_rad', 'yaw_rate_rps', 'residual']
@@ -36,7 +37,7 @@ def register(sub):
                    help='also print the speeds the branch tracker inserted between grid '
                         'speeds (column on_grid)')
     p.set_defaults(func=run_eigen)
-    p = sub.add_parser('events', help='merges, splits, near-crossings and character exchanges '
+    p = sub.add_parser('events', help='branch merges, splits, near-crossings; mode exchanges '
                                       'of the mode branches against speed')
     add_vehicle_args(p)
     p.set_defaults(func=run_events)
@@ -100,7 +101,8 @@ def run_events(args):
 def run_critical(args):
     """Print mode,branch,speed_mps,direction,freq_hz for each change of stability."""
     _model, sweep, _radius = _sweep(args)
-    names = tuple(sorted(set(sweep.names))) if args.all_branches else MAIN_MODES
+    labels = set(sweep.tracks.label.ravel()) - {'constraint'}
+    names = tuple(sorted(labels)) if args.all_branches else MAIN_MODES
     write_rows(sweep.crossings(names), CRITICAL_FIELDS, args.format)
     return 0
 

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from mp3_analysis import modes
+from mp3_sim import modes
 from mp3_sim.trim import newton
 
 

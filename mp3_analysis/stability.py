@@ -4,19 +4,24 @@
 
 This is the paper's method (linearize at steady states, eigenvalues of the state matrix) done
 with the direct trim solver. Every root is followed in speed (mp3_analysis.branches, with
-extra internal speeds where the match needs them), each branch is named once
-(mp3_analysis.modes) and critical speeds are root-found on a branch's real part. Results are
+extra internal speeds where the match needs them), every root is named for what it is at its
+speed (mp3_sim.modes, a function of the operating point alone; mp3_analysis.mode_tracks says
+where a mode changes branch) and critical speeds are root-found on the real part of the root
+that is the mode. Results are
 plain rows, so the CLI, the study and the ROS analysis node share them.
 """
 
 import functools
 import math
+import sys
 
 import numpy as np
 from scipy.optimize import brentq
 
 from mp3_analysis import branches as br
-from mp3_analysis import modes as modal
+from mp3_analysis.mode_tracks import MODE_EVENTS, ModeTracks
+from mp3_sim import modes as modal
+from mp3_sim.errors import InputError
 from mp3_sim.trim import newton, newton_from, sweep as trim_sweep
 
 MAIN_MODES = modal.MAIN
@@ -60,12 +65,14 @@ def _extrapolate(trims, v):
 
 
 class EigenSweep:
-    """Trims and modes at a list of speeds, with branches tracked and named.
+    """Trims and modes at a list of speeds: branches tracked, every root named where it is.
 
     Attributes: ``speeds`` (sorted, unique, m/s), ``trims`` (TrimResult per speed),
-    ``branches`` (mp3_analysis.branches.Branches), ``names`` (one per branch), ``events``
-    (merge, split, near_crossing and exchange, sorted by speed), ``per_speed`` (per speed,
-    [(lambda, name, vector)] of all roots; a pair's two roots share one name).
+    ``branches`` (mp3_analysis.branches.Branches: eigenvalue continuity), ``tracks``
+    (mp3_analysis.mode_tracks.ModeTracks: the mode of every branch at every snapshot, a
+    function of the operating point alone), ``labels`` (nb, ngrid) the grid part of it,
+    ``events`` (merge, split, near_crossing, exchange, appear, vanish; sorted by speed),
+    ``per_speed`` (per speed, [(lambda, name, vector)] of all roots).
     """
 
     def __init__(self, model, speeds, radius=math.inf, progress=None, refine=True):
@@ -74,19 +81,50 @@ class EigenSweep:
         self.speeds = np.unique(np.asarray([float(s) for s in speeds]))
         self.radius = radius
         self.trims = steady_states(model, self.speeds, radius, progress=progress)
+        self._stop_where_no_steady_state()
         self._grid = {float(t.speed): t for t in self.trims}
         self.basis = modal.ModeBasis(model)
         self.branches = br.track(self.speeds, self._solve, normalise=self.basis.displacement,
                                  refine=refine)
-        self.naming = modal.ModeNames(model, self.branches, self.basis)
-        self.names = self.naming.names
+        self.tracks = ModeTracks(self.branches, self.basis)
+        self.labels = self.branches.grid(self.tracks.label)
         self.events = self._events()
-        self._rep = self._representatives()
+
+    def _stop_where_no_steady_state(self):
+        """Keep the speeds up to the first one without a finite linearization (warn once).
+
+        In a turn the steady lean grows with v^2 / (g R): past the vehicle's lean limit there
+        is no steady state, the trim diverges and its Jacobian is not finite.
+        """
+        for k, t in enumerate(self.trims):
+            ok = all(np.isfinite(np.asarray(a, float)).all() for a in (t.x, t.z, t.u))
+            if ok:
+                a, _b = t.linearize()
+                ok = bool(np.isfinite(a).all())
+            if not ok:
+                break
+        else:
+            return
+        if k == 0:
+            raise InputError(f'no steady state at {self.speeds[0]:g} m/s '
+                             f'(radius {self.radius:g} m): nothing to analyse')
+        print(f'warning: no steady state from {self.speeds[k]:g} m/s on (radius '
+              f'{self.radius:g} m); the sweep stops at {self.speeds[k - 1]:g} m/s',
+              file=sys.stderr)
+        self.speeds, self.trims = self.speeds[:k], self.trims[:k]
 
     @functools.cached_property
     def per_speed(self):
         """Per grid speed, [(lambda, name, vector)] of all roots (built when first read)."""
-        return self._per_speed()
+        b = self.branches
+        out = []
+        for k in b.on_grid:
+            s = b.snapshots[k]
+            names = [None] * s.lam.size
+            for i in range(b.count):
+                names[b.root[i, k]] = self.tracks.label[i, k]
+            out.append([(s.lam[r], names[r], s.vec[:, r]) for r in range(s.lam.size)])
+        return out
 
     def _solve(self, speed, near):
         """Eigen-decomposition at ``speed``; payload the TrimResult (grid or interpolated)."""
@@ -109,49 +147,22 @@ class EigenSweep:
             t = newton(self.model, speed, self.radius, near.x, near.z, near.u)
         return t
 
-    def _representatives(self):
-        """(nb, nk) bool: the branch whose root stands for its block (pair) at a snapshot.
-
-        A real root stands for itself; of a pair, the member carrying a main name, else the
-        upper one.
-        """
-        b = self.branches
-        main = np.array([n in MAIN_MODES for n in self.names])
-        j = b.partner
-        upper = b.lam.imag > 0
-        pick = np.where(main[:, None] != main[np.maximum(j, 0)], main[:, None], upper)
-        return np.where(j >= 0, pick, True)
-
-    def _per_speed(self):
-        """Per grid speed: [(lambda, name, vector)] in the snapshot's root order."""
-        b = self.branches
-        out = []
-        for k in b.on_grid:
-            s = b.snapshots[k]
-            names = [None] * s.lam.size
-            for i in range(b.count):
-                r = b.root[i, k]
-                names[r] = self.names[i]
-            for i in range(b.count):                  # a pair carries its representative
-                r = b.root[i, k]
-                if self._rep[i, k] and s.partner[r] >= 0:
-                    names[s.partner[r]] = self.names[i]
-            out.append([(s.lam[r], names[r], s.vec[:, r]) for r in range(s.lam.size)])
-        return out
-
     def rows(self, include_constraint=False, internal=False):
         """Eigen rows (docs/contracts.md): one per real root or pair (im >= 0) and speed.
 
-        ``internal`` adds the speeds the tracker inserted between grid speeds (field
-        ``on_grid`` False), where it refined a match.
+        ``mode`` is what the root is at that speed, ``branch`` the continuity id;
+        ``out_of_plane`` and ``content`` give its eigenvector content. ``internal`` adds the
+        speeds the tracker inserted between grid speeds (field ``on_grid`` False).
         """
         b = self.branches
         grid = set(b.on_grid.tolist())
         out = []
         for k in (range(len(b.snapshots)) if internal else b.on_grid):
             t = b.snapshots[k].payload
-            for i in np.flatnonzero(self._rep[:, k]):
-                name, z = self.names[i], b.lam[i, k]
+            shares = self.basis.content(b.lam[:, k], self._vectors(k))
+            oop = self.basis.share(shares, *modal.OUT_OF_PLANE)
+            for i in np.flatnonzero(b.lam[:, k].imag >= 0):
+                name, z = self.tracks.label[i, k], b.lam[i, k]
                 if name == 'constraint' and not include_constraint:
                     continue
                 wn = abs(z)
@@ -159,56 +170,145 @@ class EigenSweep:
                             're': float(z.real), 'im': float(abs(z.imag)),
                             'freq_hz': float(abs(z.imag) / (2 * math.pi)),
                             'damping_ratio': float(-z.real / wn) if wn > 0 else float('nan'),
+                            'out_of_plane': float(oop[i]),
+                            'content': _content_text(self.basis.groups, shares[:, i]),
                             'converged': bool(t.converged), 'residual': float(t.residual),
                             'on_grid': k in grid})
         return out
 
-    def branch_of(self, name):
-        """Branch id carrying ``name`` (None when no branch has it)."""
-        return self.names.index(name) if name in self.names else None
+    def _vectors(self, k):
+        """(n, nb) eigenvectors of the branches at snapshot k (branch order)."""
+        b = self.branches
+        return b.snapshots[k].vec[:, b.root[:, k]]
+
+    def carrier(self, name):
+        """(ngrid,) branch carrying mode ``name`` at each grid speed (-1 where absent)."""
+        return self.branches.grid(self.tracks.carrier[name][None, :])[0]
 
     def mode_series(self, name):
-        """Eigenvalue (im >= 0 form) of the branch named ``name`` at each speed, or None."""
-        i = self.branch_of(name)
-        if i is None:
-            return None
-        z = self.branches.grid(self.branches.lam)[i]
-        return np.where(z.imag < 0, np.conj(z), z)
+        """(ngrid,) eigenvalue (im >= 0) of the root that is mode ``name``; nan where absent."""
+        c = self.carrier(name)
+        z = self.branches.grid(self.branches.lam)[np.maximum(c, 0), np.arange(c.size)]
+        return np.where(c >= 0, np.where(z.imag < 0, np.conj(z), z), np.nan)
 
     def _events(self):
-        """Tracker and naming events as rows: kind, speed, branches and their names."""
+        """Tracker and mode events as rows (docs/contracts.md), sorted by speed."""
+        b = self.branches
         out = []
-        for ev in self.branches.events + self.naming.events:
-            row = {'kind': ev['kind'], 'speed_mps': float(ev['param']),
-                   'branches': ';'.join(str(i) for i in ev['branches']),
-                   'modes': ';'.join(self.names[i] for i in ev['branches']),
-                   're': float(ev['lam'].real), 'im': float(abs(ev['lam'].imag)),
-                   'from_kind': ev.get('from_kind', ''), 'to_kind': ev.get('to_kind', '')}
-            out.append(row)
+        for ev in b.events:
+            k = ev['snapshot'] + 1
+            modes = [self.tracks.label[i, k] for i in ev['branches']]
+            out.append(self._event_row(ev['kind'], ev['param'], ev['branches'],
+                                       ';'.join(modes), ev['lam'], ''))
+        for ev in self.tracks.events:
+            k, i = ev['k'], ev['branches'][-1]
+            speed = self._event_speed(ev)
+            out.append(self._event_row(ev['kind'], speed, ev['branches'], ev['mode'],
+                                       b.lam[i, k], ev['detail']))
         return sorted(out, key=lambda r: r['speed_mps'])
+
+    @staticmethod
+    def _event_row(kind, speed, branches, modes, lam, detail):
+        return {'kind': kind, 'speed_mps': float(speed),
+                'branches': ';'.join(str(int(i)) for i in branches), 'modes': modes,
+                're': float(lam.real), 'im': float(abs(lam.imag)), 'detail': detail}
+
+    def main_events(self):
+        """Return the short list: exchange, appear and vanish of capsize, weave and wobble."""
+        return [e for e in self.events if e['kind'] in MODE_EVENTS]
+
+    def _event_speed(self, ev, halvings=8):
+        """Speed of a mode event, bisected on the pointwise names between two snapshots."""
+        b = self.branches
+        k, mode = ev['k'], ev['mode']
+        lo, hi = b.params[k - 1], b.params[k]
+        was = self._root_of(mode, b.snapshots[k - 1])
+        for _ in range(halvings):
+            mid = 0.5 * (lo + hi)
+            snap = self._snapshot(mid, b.snapshots[k - 1].payload)
+            now = self._root_of(mode, snap)
+            same = (was is None and now is None) or (
+                was is not None and now is not None and _same_root(b.snapshots[k - 1], was,
+                                                                   snap, now))
+            lo, hi = (mid, hi) if same else (lo, mid)
+        return 0.5 * (lo + hi)
+
+    def _snapshot(self, v, near):
+        lam, vec, t = self._solve(v, near)
+        return br.Snapshot(v, lam, vec, normalise=self.basis.displacement, payload=t)
+
+    def _root_of(self, mode, snap):
+        """Index of the root of ``snap`` that is ``mode`` (upper member), or None."""
+        names = modal.classify(self.basis, snap.lam, snap.vec)
+        hits = [r for r, n in enumerate(names) if n == mode and snap.lam[r].imag >= 0]
+        return hits[0] if hits else None
 
     def crossings(self, names=MAIN_MODES):
-        """Stability changes of the branches named ``names``: [dict(mode, branch, speed, ...)].
+        """Stability changes of the modes ``names``: [dict(mode, branch, speed_mps, ...)].
 
-        Sign changes of a branch's real part between grid speeds are refined with Brent's
-        method on that branch's real part, continued from the nearest snapshot below.
+        A mode's real part is followed on the root that *is* the mode at each speed (even
+        across a change of branch); a sign change between snapshots is refined by Brent's
+        method on that pointwise real part, so the critical speed stays where the mode
+        crosses zero, whichever branch carries it. ``branch`` is the carrier just above.
         """
         b = self.branches
-        lam = b.grid(b.lam)
         out = []
-        for i, name in enumerate(self.names):
-            if name not in names:
+        for name in names:
+            if name not in self.tracks.carrier:
+                out.extend(self._branch_crossings(name))
                 continue
-            re = lam[i].real
-            for g in range(len(self.speeds) - 1):
-                lo, hi = re[g], re[g + 1]
+            c = self.tracks.carrier[name]
+            re = np.where(c >= 0, b.lam[np.maximum(c, 0), np.arange(c.size)].real, np.nan)
+            for k in range(c.size - 1):
+                lo, hi = re[k], re[k + 1]
+                if not (np.isfinite(lo) and np.isfinite(hi)) or lo == 0 or \
+                        np.sign(lo) == np.sign(hi):
+                    continue
+                v, z = self._mode_root_find(name, k, lo, hi)
+                out.append({'mode': name, 'branch': int(c[k + 1]), 'speed_mps': v,
+                            'direction': 'destabilising' if hi > lo else 'stabilising',
+                            'freq_hz': float(abs(z.imag) / (2 * math.pi))})
+        return sorted(out, key=lambda r: r['speed_mps'])
+
+    def _mode_root_find(self, name, k, fa, fb):
+        """Zero of Re(mode ``name``) between snapshots k and k + 1: (speed, eigenvalue)."""
+        b = self.branches
+        a, c = b.params[k], b.params[k + 1]
+        near = b.snapshots[k].payload
+        seen = {}
+
+        def re(v):
+            snap = self._snapshot(v, near)
+            r = self._root_of(name, snap)
+            seen[v] = snap.lam[r] if r is not None else complex(np.nan)
+            return seen[v].real if r is not None else 0.5 * (fa + fb)
+        try:
+            v = float(brentq(re, a, c, xtol=1e-10, rtol=1e-12))
+        except ValueError:            # the mode left in between: interpolate
+            v = float(a - fa * (c - a) / (fb - fa))
+        z = seen.get(v)
+        if z is None or not np.isfinite(z):
+            z = b.lam[self.tracks.carrier[name][k + 1], k + 1]
+        return v, z
+
+    def _branch_crossings(self, name):
+        """Sign changes of every branch labelled ``name`` (any other mode name)."""
+        b = self.branches
+        out = []
+        for i in range(b.count):
+            hit = np.flatnonzero((self.tracks.label[i] == name) & (b.lam[i].imag >= 0))
+            for k in hit[:-1]:
+                if k + 1 not in hit:
+                    continue
+                lo, hi = b.lam[i, k].real, b.lam[i, k + 1].real
                 if lo == 0 or np.sign(lo) == np.sign(hi):
                     continue
-                v = self._root_find(i, self.speeds[g], self.speeds[g + 1], lo, hi)
+                v = self._root_find(i, b.params[k], b.params[k + 1], lo, hi)
                 out.append({'mode': name, 'branch': i, 'speed_mps': v,
                             'direction': 'destabilising' if hi > lo else 'stabilising',
-                            'freq_hz': float(abs(self._branch_value(i, v).imag) / (2 * math.pi))})
-        return sorted(out, key=lambda r: r['speed_mps'])
+                            'freq_hz': float(abs(self._branch_value(i, v).imag)
+                                             / (2 * math.pi))})
+        return out
 
     def critical(self):
         """Speeds where capsize, weave or wobble change stability: [(mode, v, direction)]."""
@@ -229,7 +329,18 @@ class EigenSweep:
         s0 = b.snapshots[k]
         if v == s0.param:
             return s0.lam[b.root[branch, k]]
-        lam, vec, t = self._solve(v, s0.payload)
-        s1 = br.Snapshot(v, lam, vec, normalise=self.basis.displacement, payload=t)
+        s1 = self._snapshot(v, s0.payload)
         perm, _amb, _fast = br.match(s0, s1)
         return s1.lam[perm[b.root[branch, k]]]
+
+
+def _same_root(s0, r0, s1, r1):
+    """Whether root r1 of snapshot s1 continues root r0 of s0 (the tracker's match)."""
+    perm, _amb, _fast = br.match(s0, s1)
+    return perm[r0] == r1 or s1.partner[perm[r0]] == r1
+
+
+def _content_text(groups, shares, floor=0.05):
+    """'roll 0.52; steer 0.30' - the groups holding at least ``floor`` of the content."""
+    order = np.argsort(-shares)
+    return '; '.join(f'{groups[g]} {shares[g]:.2f}' for g in order if shares[g] >= floor)

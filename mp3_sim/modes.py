@@ -1,35 +1,36 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""Vehicle modes: eigenvector content, and names given once per branch (mp3_analysis.branches).
+"""What each root of one operating point is: eigenvector content and mode names.
+
+A root's mode is a function of the operating point alone (vehicle, model, speed, radius):
+it is judged from the root's eigenvector content and its eigenvalue against the vehicle's own
+rate omega0 = sqrt(g / wheelbase), never from other speeds, so two sweeps that share a speed
+name its roots alike (docs/numerics.md, "Mode names"). Branch continuity across speed is the
+tracker's business (mp3_analysis.branches); the mode moves from branch to branch where the
+physics moves.
 
 Names follow the motorcycle literature (Sharp 1971; Meijaard et al. 2007; Cossalter 2006):
-  capsize   - non-oscillatory or slow, roll/yaw/lateral (lean) motion
-  weave     - low-frequency oscillation of roll, yaw, steer and lateral motion (at walking
-              speed the benchmark bicycle's weave is two real roots)
-  wobble    - steer-dominated oscillation of the front assembly
+  capsize   - the slow lean mode: a real or slow root, mainly out of plane, lean (roll, yaw,
+              lateral) more than steer, |lambda| <= 3 omega0
+  weave     - the lean/steer oscillation below the wobble (below its birth at walking speed,
+              the two unstable real roots that merge into it: ``weave`` and ``weave_pair``)
+  wobble    - the steer oscillation of the front assembly against the tyres' lateral
+              compliance (a model whose wheels cannot slip sideways has none)
   others    - the dominant content: castering (real steer), longitudinal, bounce, pitch,
               front_hop (front suspension), front_tilt (four-link beta), frame_twist and
-              rider_lean (the full model's compliance joints, out of plane), tyre_<wheel>
-              (relaxation), roll, yaw, lateral, constraint (the stiff non-slip dampers).
+              rider_lean (the compliance joints), tyre_<wheel> (relaxation), roll, yaw, lateral,
+              steer, constraint (the stiff non-slip dampers).
 
 Content is measured on displacement amplitudes: rates are divided by the eigenvalue
 (w = lambda q), and every coordinate becomes a displacement over the wheelbase (lengths as
 they are, wheel spin times the radius, suspension levers times their length, four-link arms
 times their half-length; angles of whole bodies as they are).
-There are no thresholds on shares or frequencies: each of capsize, weave and wobble goes to
-the branch that scores best for it (a product of shares, oscillation ratio |Im|/|lam| and a
-soft preference for slow capsize and weave roots and a fast wobble, against the vehicle's own
-rate sqrt(g / wheelbase)), at the speed where that choice is least ambiguous (largest margin
-over the runner-up, where the winner shows that kind), and the name is then
-carried along the branch. Where a named branch's content turns into another kind, an
-``exchange`` event says so; the name stays.
 """
 
 import math
 
 import numpy as np
-
-from mp3_analysis import branches as br
+from scipy.optimize import linear_sum_assignment
 
 GROUPS = {
     'roll': ('phi', 'phi_dot'),
@@ -54,8 +55,13 @@ MAIN = ('capsize', 'weave', 'wobble')
 OTHER_NAMES = {'forward': 'longitudinal', 'bounce': 'bounce', 'pitch': 'pitch',
                'front_susp': 'front_hop', 'tilt': 'front_tilt', 'twist': 'frame_twist',
                'rider_lean': 'rider_lean'}
-WEAVE_SCALE = 4.0        # weave competes on slowness at ~4 sqrt(g/w) (~10 1/s, 1.7 Hz)
 CONSTRAINT_LIMIT = 1e4   # |lambda| above this (1/s) belongs to the stiff non-slip realisation
+# The naming rule's constants (docs/numerics.md, "Mode names"); rates in units of omega0.
+CAPSIZE_LIMIT = 3.0      # capsize is never faster than 3 omega0 (~8 1/s on a motorcycle)
+BAND = 8.0               # weave below, wobble above ~8 omega0 (~21 1/s, 3.4 Hz): soft scale
+MIN_OUT_OF_PLANE = 0.5   # a main mode is mainly out of plane
+MIN_SCORE = 0.02         # a candidate scoring below this is not that mode
+CANDIDATES = 4           # best candidates per mode kept for the joint choice
 
 # Left/right pairs of the three-wheeler: their sum moves in the symmetry plane, their
 # difference out of it (differential spin goes with yaw, differential lever travel with tilt).
@@ -83,6 +89,9 @@ class ModeBasis:
         self.omega0 = math.sqrt(float(model.vehicle.get('gravity')) / wb)
         self.groups, self.mix, self.indicator = _content_map(model, names)
         self.group_index = {g: k for k, g in enumerate(self.groups)}
+        # wobble is the front assembly against the tyres' lateral compliance: wheels that
+        # cannot slip sideways (the Whipple bicycle's) have none (Sharp 1971; Pacejka 2006)
+        self.wobble_possible = model.architecture != 'whipple'
 
     def displacement(self, lam, vec):
         """(n, m) eigenvectors in displacement amplitudes (rates / lambda, angles for x, y)."""
@@ -179,30 +188,6 @@ def content(model, lam, vec):
     return {g: float(s) for g, s in zip(mb.groups, shares)}
 
 
-def kind_scores(mb, lam, shares):
-    """Return (kinds, (nkinds, m) scores in [0, 1]): how much each root is of each kind.
-
-    capsize = lean share x (1 - oscillation ratio); weave = lean share x oscillation ratio;
-    wobble = steer share x oscillation ratio; castering = steer share x (1 - oscillation
-    ratio); each times the out-of-plane share.
-    The remaining kinds (front_tilt, longitudinal, bounce, pitch, front_hop, tyre_*) score
-    their group's share. Constraint roots score 0 everywhere.
-    """
-    lam = np.asarray(lam, complex)
-    mag = np.abs(lam)
-    osc = np.abs(lam.imag) / np.where(mag > 0, mag, 1.0)
-    oop = mb.share(shares, *OUT_OF_PLANE)
-    lean = mb.share(shares, *LEAN)
-    steer = mb.share(shares, 'steer')
-    live = (mag <= CONSTRAINT_LIMIT).astype(float)
-    rest = [k for k, g in enumerate(mb.groups) if g not in LEAN + ('steer',)]
-    main = np.array([lean * (1 - osc) * oop, lean * osc * oop,
-                     steer * osc * oop, steer * (1 - osc) * oop])
-    kinds = list(MAIN) + ['castering'] + [OTHER_NAMES.get(mb.groups[k], mb.groups[k])
-                                          for k in rest]
-    return kinds, np.vstack([main, shares[rest]]) * live
-
-
 def other_name(mb, lam, shares):
     """Descriptive name of a root that is none of capsize, weave, wobble (its main content)."""
     if abs(lam) > CONSTRAINT_LIMIT:
@@ -213,122 +198,6 @@ def other_name(mb, lam, shares):
     return OTHER_NAMES.get(g, g)
 
 
-class ModeNames:
-    """Names of the branches of one sweep, and exchange events (see the module doc).
-
-    Attributes: ``names`` (nb,) per branch; ``character`` (nb, ngrid) the kind each branch's
-    content shows at each grid speed; ``events`` [dict(kind='exchange', param, branches,
-    from_kind, to_kind)].
-    """
-
-    def __init__(self, model, branches, basis=None):
-        """Score every branch at every grid speed, assign the main names, name the rest."""
-        self.mb = basis or ModeBasis(model)
-        b = branches
-        ks = b.on_grid
-        nb, ng = b.count, ks.size
-        self.kinds = None
-        scores, shares = [], []
-        for k in ks:
-            s = b.snapshots[k]
-            lam = s.lam[b.root[:, k]]
-            sh = self.mb.content(lam, s.vec[:, b.root[:, k]])
-            kinds, sc = kind_scores(self.mb, lam, sh)
-            sc = sc * (lam.imag >= 0)            # a pair is scored once, on its upper member
-            self.kinds = kinds
-            scores.append(sc)
-            shares.append(sh)
-        self.scores = np.stack(scores, axis=2)   # (nkinds, nb, ng)
-        # among capsize and weave candidates the slow one wins, among wobble candidates the
-        # fast one: slowness 1 / (1 + |lam| / w), w = omega0 for capsize and the weave scale
-        # w = WEAVE_SCALE x omega0 for weave; wobble takes the complement |lam| / (|lam| + w)
-        self.select = self.scores[:len(MAIN)].copy()
-        mag = np.abs(b.grid(b.lam))
-        w = WEAVE_SCALE * self.mb.omega0
-        self.select[0] /= 1.0 + mag / self.mb.omega0
-        self.select[1] /= 1.0 + mag / w
-        self.select[2] *= mag / (mag + w)
-        self.shares = np.stack(shares, axis=2)   # (ngroups, nb, ng)
-        self.lam = b.grid(b.lam)
-        self.partner = b.grid(b.partner)
-        self.reference = {}                     # main name -> (branch, grid index)
-        self.names = self._assign_main(nb, ng)
-        self._name_others(b)
-        self.character = self._character()
-        self.events = self._exchanges(b)
-
-    def _assign_main(self, nb, ng):
-        """Greedy on margin: the kind whose best branch leads the runner-up most goes first.
-
-        A kind's reference speed is where its best free branch leads the runner-up most,
-        among the speeds where that branch is more of this kind than of the out-of-plane
-        kinds still unassigned (suspension or tyre content that couples in, as in tight
-        turns, does not count against it; nor does a steer-rich low-speed weave once the
-        wobble has its own branch). A kind with no such speed does not exist here.
-        """
-        names = [None] * nb
-        todo = list(MAIN)
-        while todo:
-            best = None
-            free = np.array([n is None for n in names])
-            rivals = [self.kinds.index(q) for q in todo + ['castering']]
-            for kind in todo:
-                sc = np.where(free[:, None], self.select[MAIN.index(kind)], 0.0)
-                top2 = np.sort(sc, axis=0)[-2:] if nb > 1 else np.vstack([0 * sc, sc])
-                winner = np.argmax(sc, axis=0)
-                shows = np.array(rivals)[np.argmax(self.scores[rivals][:, winner, np.arange(ng)],
-                                                   axis=0)] == self.kinds.index(kind)
-                margin = np.where(shows, top2[1] - top2[0], 0.0)
-                k = int(np.argmax(margin))
-                cand = (margin[k], kind, int(winner[k]), k)
-                if best is None or cand[0] > best[0]:
-                    best = cand
-            margin, kind, branch, k = best
-            todo.remove(kind)
-            if margin > 0:
-                names[branch] = kind
-                self.reference[kind] = (branch, k)
-                if self.partner[branch, k] >= 0:     # its conjugate is not another mode
-                    names[self.partner[branch, k]] = f'{kind}_pair'
-        return names
-
-    def _name_others(self, b):
-        """Other branches: their main content where it is most pronounced.
-
-        (The conjugate of a main branch at its reference speed was already named
-        ``<name>_pair``: it shows only where the pair is split into two real roots, as the
-        benchmark's low-speed weave.)
-        """
-        for i, name in enumerate(self.names):
-            if name is not None:
-                continue
-            sh = self.shares[:, i, :]
-            live = np.abs(self.lam[i]) <= CONSTRAINT_LIMIT
-            k = int(np.argmax(np.where(live, sh.max(axis=0), -1.0)))
-            self.names[i] = other_name(self.mb, self.lam[i, k], sh[:, k])
-
-    def _character(self):
-        """(nb, ng) kind index with the highest score at each grid speed (-1: lower member)."""
-        ch = np.argmax(self.scores, axis=0)
-        return np.where(self.scores.max(axis=0) > 0, ch, -1)
-
-    def _exchanges(self, b):
-        """Where a main branch's content turns into another kind (and back): events."""
-        out = []
-        params = b.params[b.on_grid]
-        for i, name in enumerate(self.names):
-            if name not in MAIN:
-                continue
-            ch = self.character[i]
-            for k in range(1, ch.size):
-                if ch[k] < 0 or ch[k - 1] < 0 or ch[k] == ch[k - 1]:
-                    continue
-                out.append(dict(kind='exchange', param=float(0.5 * (params[k - 1] + params[k])),
-                                branches=(i,), name=name, from_kind=self.kinds[ch[k - 1]],
-                                to_kind=self.kinds[ch[k]], lam=complex(self.lam[i, k])))
-        return out
-
-
 def eigen(a):
     """All eigenvalues and eigenvectors of A, sorted by |lambda| (conjugates kept)."""
     lam, vec = np.linalg.eig(a)
@@ -336,15 +205,147 @@ def eigen(a):
     return lam[order], vec[:, order]
 
 
-def analyse(model, a):
-    """[(lambda, name, vector)] of one state matrix: the naming of a one-speed sweep."""
-    lam, vec = eigen(a)
-    b = br.track_sequence([0.0], [lam], [vec])
-    names = ModeNames(model, b).names
-    out = [None] * lam.size
-    for i in range(b.count):
-        out[b.root[i, 0]] = (lam[b.root[i, 0]], names[i], vec[:, b.root[i, 0]])
-    for j, (lm, name, v) in enumerate(out):     # a conjugate carries its partner's name
-        if lm.imag < 0:
-            out[j] = (lm, out[b.snapshots[0].partner[j]][1], v)
+def conjugates(lam):
+    """Index of each root's complex conjugate (-1 for a real root).
+
+    LAPACK returns the conjugates of a real matrix exactly; each upper root is paired with the
+    nearest conjugate of the lower roots (Hungarian, robust to any ordering).
+    """
+    out = np.full(lam.size, -1)
+    up, low = np.flatnonzero(lam.imag > 0), np.flatnonzero(lam.imag < 0)
+    if up.size:
+        r, c = linear_sum_assignment(np.abs(lam[up][:, None] - np.conj(lam[low])[None, :]))
+        out[up[r]], out[low[c]] = low[c], up[r]
     return out
+
+
+class Candidates:
+    """The roots of one operating point that may be capsize, weave or wobble, with scores.
+
+    Scores are in [0, 1] and depend only on the root (docs/numerics.md, "Mode names"), with
+    m = |lambda| / omega0, osc = |Im lambda| / |lambda|, O the out-of-plane share, L the lean
+    (roll, yaw, lateral) share and S the steer share of the eigenvector:
+      capsize = O L / (L + S) (1 - osc / 2) / (1 + m^2),          only where m <= 3
+      weave   = O (L + S) (0.3 + 0.7 osc) / (1 + (m / 8)^2),      complex roots
+      wobble  = O S osc (m / 8)^2 / (1 + (m / 8)^2),              complex roots, slipping tyres
+    and a split weave (two unstable real roots before they merge, or two real lean-dominated
+    roots where the weave is overdamped) scores as a weave with 0.3 x closeness, closeness =
+    1 - |l1 - l2| / (|l1| + |l2|). Roots mainly in plane
+    (O < 0.5) or of the stiff constraints score 0.
+    """
+
+    def __init__(self, mb, lam, vec):
+        """Score every root (lam (n,) complex, vec (n, n) its eigenvectors as columns)."""
+        self.lam = np.asarray(lam, complex)
+        self.partner = conjugates(self.lam)
+        self.shares = mb.content(self.lam, np.asarray(vec, complex))
+        mag = np.abs(self.lam)
+        m = mag / mb.omega0
+        osc = np.abs(self.lam.imag) / np.where(mag > 0, mag, 1.0)
+        oop = mb.share(self.shares, *OUT_OF_PLANE)
+        lean, steer = mb.share(self.shares, *LEAN), mb.share(self.shares, 'steer')
+        eligible = (oop >= MIN_OUT_OF_PLANE) & (mag <= CONSTRAINT_LIMIT)
+        upper = self.lam.imag > 0
+        self.real = eligible & (self.partner < 0)
+        frac = lean / np.maximum(lean + steer, 1e-300)
+        self.capsize = np.where(eligible & (self.lam.imag >= 0) & (m <= CAPSIZE_LIMIT),
+                                oop * frac * (1 - 0.5 * osc) / (1 + m ** 2), 0.0)
+        self.weave = np.where(eligible & upper, oop * (lean + steer) * (0.3 + 0.7 * osc)
+                              / (1 + (m / BAND) ** 2), 0.0)
+        band = (m / BAND) ** 2
+        self.wobble = np.where(eligible & upper & mb.wobble_possible,
+                               oop * steer * osc * band / (1 + band), 0.0)
+        self.lean_steer = oop * (lean + steer)
+        self.leans = lean > steer
+        self.m = m
+
+    def split_weaves(self):
+        """[(score, (i, j))]: pairs of real roots that may be a split weave, i the larger.
+
+        Two unstable real out-of-plane roots (the walking-speed weave before it is born), or
+        two real lean-dominated ones (an overdamped weave, where it turns real in between).
+        """
+        idx = np.flatnonzero(self.real)
+        out = []
+        for a in range(idx.size):
+            for b in range(a + 1, idx.size):
+                i, j = sorted((idx[a], idx[b]), key=lambda r: -self.lam[r].real)
+                if not (self.lam[j].real > 0 or (self.leans[i] and self.leans[j])):
+                    continue
+                li, lj = self.lam[i].real, self.lam[j].real
+                close = 1 - abs(li - lj) / (abs(li) + abs(lj))
+                mean = 0.5 * (self.m[i] + self.m[j])
+                ls = 0.5 * (self.lean_steer[i] + self.lean_steer[j])
+                out.append((float(ls * 0.3 * close / (1 + (mean / BAND) ** 2)), (int(i), int(j))))
+        return out
+
+    def options(self):
+        """Per main mode, [(score, roots)] of its best candidates (roots a tuple of indices)."""
+        def best(scores):
+            pick = np.flatnonzero(scores >= MIN_SCORE)
+            pick = pick[np.argsort(-scores[pick], kind='stable')][:CANDIDATES]
+            return [(float(scores[i]), (int(i),)) for i in pick]
+        weave = best(self.weave) + [c for c in self.split_weaves() if c[0] >= MIN_SCORE]
+        weave = sorted(weave, key=lambda c: -c[0])[:CANDIDATES]
+        return {'capsize': best(self.capsize), 'weave': weave, 'wobble': best(self.wobble)}
+
+
+def assign_main(cand):
+    """{mode: roots} maximizing the summed score over disjoint roots (a mode may be absent).
+
+    The weave's frequency stays below the wobble's. Candidates are few (CANDIDATES per mode),
+    so every combination is tried; ties go to the order of the candidates (by score).
+    """
+    opts = cand.options()
+    lists = [opts[k] + [(0.0, ())] for k in MAIN]
+    best, choice = -1.0, None
+    for c in lists[0]:
+        for w in lists[1]:
+            if set(c[1]) & set(w[1]):
+                continue
+            for b in lists[2]:
+                if set(b[1]) & (set(c[1]) | set(w[1])):
+                    continue
+                if w[1] and b[1] and abs(cand.lam[w[1][0]].imag) >= abs(cand.lam[b[1][0]].imag):
+                    continue
+                total = c[0] + w[0] + b[0]
+                if total > best + 1e-12:
+                    best, choice = total, (c[1], w[1], b[1])
+    return {k: roots for k, roots in zip(MAIN, choice) if roots}
+
+
+def classify(mb, lam, vec):
+    """Mode name of every root of one operating point (a list of n str; conjugates alike).
+
+    ``mb`` is the model's :class:`ModeBasis`; ``lam`` (n,) and ``vec`` (n, n) the
+    eigen-decomposition of the state matrix there. Capsize, weave and wobble are each given
+    to at most one root (a pair counts once; a split weave's second root is ``weave_pair``)
+    by the joint choice of :func:`assign_main`; every other root is named by its content
+    (:func:`other_name`).
+    """
+    cand = Candidates(mb, lam, vec)
+    names = [None] * cand.lam.size
+    for mode, roots in assign_main(cand).items():
+        for k, r in enumerate(roots):
+            names[r] = mode if k == 0 else f'{mode}_pair'
+    for i, name in enumerate(names):
+        if name is None:
+            names[i] = other_name(mb, cand.lam[i], cand.shares[:, i])
+    for i, j in enumerate(cand.partner):       # a conjugate carries its upper member's name
+        if j >= 0 and cand.lam[i].imag < 0:
+            names[i] = names[j]
+    return names
+
+
+def name_roots(model, lam, vec, basis=None):
+    """Mode names of the roots ``lam`` (n,) with eigenvectors ``vec`` (n, n) of ``model``.
+
+    A pure function of the operating point's eigen-decomposition (see the module doc).
+    """
+    return classify(basis or ModeBasis(model), lam, vec)
+
+
+def analyse(model, a):
+    """[(lambda, name, vector)] of all roots of one state matrix ``a`` (n, n)."""
+    lam, vec = eigen(a)
+    return list(zip(lam, name_roots(model, lam, vec), vec.T))

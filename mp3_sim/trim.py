@@ -161,6 +161,26 @@ def _reused_step(eq, y, jac, res, tol):
     return None
 
 
+def _polish(eq, y, res, tol):
+    """One exact, undamped Newton step where the residual is above ``tol``; kept if it helps.
+
+    A small (chord or damped) step does not mean a small error where the equations are
+    stiff (the non-slip dampers give condition numbers of 1e10): a tiny exact step there can
+    cut the residual 100-fold. Finishing every trim this way makes the steady state, and the
+    modes named from it, independent of the path that led to it (docs/numerics.md).
+    """
+    if np.abs(res).max() <= tol:
+        return y, res
+    step = _linear_solve(eq.jacobian(y), -res)
+    if step is None:
+        return y, res
+    trial = y + step
+    res_t = eq.residual(trial)
+    if np.isfinite(res_t).all() and np.abs(res_t).max() < np.abs(res).max():
+        return trial, res_t
+    return y, res
+
+
 def _newton(eq, y, tol, max_iter, blocks=None):
     """Damped Newton from y; with ``blocks`` (a nearby point's Model.jacobians) a chord.
 
@@ -184,6 +204,7 @@ def _newton(eq, y, tol, max_iter, blocks=None):
             lam, y, res = _line_search(eq, y, step, res, tol)
         step_norm = lam * (np.abs(step) / np.maximum(1.0, np.abs(y))).max()
         if step_norm < tol and np.abs(res).max() < 1e3 * tol:
+            y, res = _polish(eq, y, res, tol)
             return TrimResult(eq.model, eq.speed, eq.radius, *eq.split(y),
                               np.abs(res).max(), True, it)
         if not reuse:

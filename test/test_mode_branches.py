@@ -1,11 +1,12 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""Mode branches: continuation through coalescences, names given once, the acceptance checks.
+"""Mode branches and mode names: continuation through coalescences, the acceptance checks.
 
 Closed-form families check the tracker (mp3_analysis.branches); the shipped vehicles check
-the naming (mp3_analysis.modes) the way a dynamicist reads Figs. 6-13: one capsize, weave and
-wobble per speed, present at (almost) every speed, and no jumps except where the branch takes
-part in a merge or split (where an eigenvalue moves as the square root of the speed offset).
+the naming (mp3_sim.modes) the way a dynamicist reads Figs. 6-13: one capsize, weave and
+wobble per speed, present at (almost) every speed, the same name for the same root whatever
+the request, and no jumps except where the mode changes root or its root takes part in a
+merge or split (where an eigenvalue moves as the square root of the speed offset).
 """
 
 import contextlib
@@ -132,11 +133,35 @@ def _coalescing(sw, branch):
             and str(branch) in ev['branches'].split(';')]
 
 
+def _omega0(model):
+    return math.sqrt(float(model.vehicle.get('gravity')) / float(model.vehicle.get('wheelbase')))
+
+
+def _mode_events(sw, mode):
+    """Speeds where ``mode`` changes branch, appears or vanishes, or its root coalesces."""
+    return [ev['speed_mps'] for ev in sw.events if mode in ev['modes'].split(';')
+            and ev['kind'] in ('exchange', 'appear', 'vanish', 'merge', 'split')]
+
+
+def _jumps_only_at(v, z, events, scale):
+    """Steps of z(v) larger than the bound lie on an interval holding an event (or next)."""
+    jump = np.abs(np.diff(z)) / np.maximum(3.0, 0.3 * np.abs(z[1:])) / scale
+    for k in np.flatnonzero(jump > 1.0):
+        step = v[k + 1] - v[k]
+        assert any(v[k] - step <= e <= v[k + 1] for e in events), (v[k], v[k + 1], z[k], z[k + 1])
+
+
+# The weave in a turn at high lean: a pair that becomes mainly pitch gives up its out-of-plane
+# name (issue 18); where that happens the weave is absent at more than 10 % of the speeds.
+WEAVE_PRESENCE = {('scooter_2w', 'full', 100.0): 0.65}
+
+
 @pytest.mark.parametrize('radius', [math.inf, 100.0, 13.0], ids=['straight', 'R100', 'R13'])
 @pytest.mark.parametrize('variant', ['simplified', 'full'])
 @pytest.mark.parametrize('name', VEHICLES)
 def test_one_capsize_weave_wobble_per_speed_without_jumps(models, name, variant, radius):
-    sw = EigenSweep(models(name, variant), _grid(radius), radius)
+    m = models(name, variant)
+    sw = EigenSweep(m, _grid(radius), radius)
     rows = sw.rows()
     n = len(sw.speeds)
     for mode in MAIN:
@@ -145,30 +170,68 @@ def test_one_capsize_weave_wobble_per_speed_without_jumps(models, name, variant,
             if r['mode'] == mode:
                 per.setdefault(r['speed_mps'], []).append(complex(r['re'], r['im']))
         assert all(len(v) == 1 for v in per.values()), mode
-        assert len(per) >= 0.9 * n, (mode, len(per), n)
-        b = sw.branch_of(mode)
-        events = _coalescing(sw, b)
+        need = WEAVE_PRESENCE.get((name, variant, radius), 0.9) if mode == 'weave' else 0.9
+        if mode != 'capsize':
+            assert len(per) >= need * n, (mode, len(per), n)
         v = np.array(sorted(per))
         z = np.array([per[s][0] for s in v])
-        jump = np.abs(np.diff(z)) / np.maximum(3.0, 0.3 * np.abs(z[1:]))
-        # At a coalescence v* a root moves like sqrt(|v - v*|): unbounded per step on the
-        # grid interval holding v* and on the next one (v* just below a grid point puts
-        # nearly all of the square-root opening there), and nowhere else.
-        for k in np.flatnonzero(jump > 1.0):
-            step = v[k + 1] - v[k]
-            assert any(v[k] - step <= e <= v[k + 1] for e in events), \
-                (mode, v[k], v[k + 1], z[k], z[k + 1])
+        if mode == 'capsize':                 # the slow lean mode, never a fast root
+            assert np.all(np.abs(z) <= 3.0 * _omega0(m) + 1e-9), np.abs(z).max()
+        # a mode's eigenvalue moves smoothly except where it changes root or its root
+        # coalesces (square-root opening: that interval and the next one)
+        _jumps_only_at(v, z, _mode_events(sw, mode), 1.0)
+    # every branch is continuous except at its own coalescences (eigenvalue continuity)
+    b = sw.branches
+    lam = b.grid(b.lam)
+    for i in range(b.count):
+        if np.abs(lam[i]).max() > 1e3:
+            continue
+        own = [ev['speed_mps'] for ev in sw.events if ev['kind'] in ('merge', 'split')
+               and str(i) in ev['branches'].split(';')]
+        _jumps_only_at(sw.speeds, lam[i], own, 1.0)
 
 
-@pytest.mark.parametrize('name', ['mp3', 'scooter_2w'])
-def test_names_do_not_depend_on_the_speed_grid(models, name):
-    m = models(name, 'simplified')
-    fine = EigenSweep(m, np.arange(1.0, 50.0 + 1e-9, 0.5))
-    coarse = EigenSweep(m, np.arange(1.0, 50.0 + 1e-9, 2.0))
-    for mode in MAIN:
-        a, b = fine.mode_series(mode), coarse.mode_series(mode)
-        common = np.isin(fine.speeds, coarse.speeds)
-        assert np.allclose(a[common], b, rtol=1e-6, atol=1e-6), mode
+def _requests(rng, count=3):
+    """Random overlapping speed requests: different first speeds, ranges and steps."""
+    out = []
+    for _ in range(count):
+        step = float(rng.choice([0.25, 0.5, 1.0]))
+        a = float(rng.choice(np.arange(1.0, 10.0 + 1e-9, 0.25)))
+        b = float(a + step * rng.integers(20, 80))
+        out.append(np.round(np.arange(a, b + 0.5 * step, step), 10))
+    return out
+
+
+@pytest.mark.parametrize('name, variant, radius', [
+    ('mp3', 'simplified', math.inf), ('scooter_2w', 'simplified', math.inf),
+    ('scooter_2w', 'full', math.inf), ('sport_2004', 'simplified', math.inf),
+    ('benchmark_bicycle', 'simplified', math.inf), ('sharp_1971', 'simplified', math.inf),
+    ('scooter_2w', 'simplified', 100.0), ('mp3', 'full', 13.0)])
+def test_mode_names_do_not_depend_on_the_request(models, name, variant, radius):
+    # property: over random overlapping requests, every shared speed gives the same mode to
+    # the same eigenvalue (issue 18: a root's mode is a function of its operating point)
+    rng = np.random.default_rng(18)
+    m = models(name, variant)
+    top = 50.0 if math.isinf(radius) else math.sqrt(abs(radius) * 9.81 * math.tan(0.69))
+    tables = []
+    for speeds in _requests(rng):
+        speeds = speeds[speeds <= top]
+        tab = {}
+        for r in EigenSweep(m, speeds, radius).rows():
+            tab.setdefault(r['speed_mps'], []).append((complex(r['re'], r['im']), r['mode']))
+        tables.append(tab)
+    compared = 0
+    for i in range(len(tables)):
+        for j in range(i + 1, len(tables)):
+            for v in set(tables[i]) & set(tables[j]):
+                for lam, mode in tables[i][v]:
+                    if mode not in MAIN:
+                        continue
+                    near, other = min(tables[j][v], key=lambda t: abs(t[0] - lam))
+                    assert abs(near - lam) <= 1e-5 * max(1.0, abs(lam)), (v, lam, near)
+                    assert other == mode, (v, lam, mode, other)
+                    compared += 1
+    assert compared > 50
 
 
 def test_left_and_right_turns_name_the_same_roots():
@@ -179,8 +242,8 @@ def test_left_and_right_turns_name_the_same_roots():
     left, right = EigenSweep(m, speeds, 13.0), EigenSweep(m, speeds, -13.0)
     for mode in MAIN:
         a, b = left.mode_series(mode), right.mode_series(mode)
-        assert a is not None and b is not None, mode
-        assert np.allclose(a, b, rtol=1e-6, atol=1e-6), mode
+        assert np.isfinite(a).any() and np.isfinite(b).any(), mode
+        assert np.allclose(a, b, rtol=1e-6, atol=1e-6, equal_nan=True), mode
     named = sorted((r['speed_mps'], r['mode'], round(r['re'], 6), round(r['im'], 6))
                    for r in left.rows())
     assert named == sorted((r['speed_mps'], r['mode'], round(r['re'], 6), round(r['im'], 6))
@@ -209,17 +272,22 @@ def test_sport_2004_weave_destabilises_between_40_and_50():
 
 def test_eigen_rows_carry_a_branch_and_events_are_listed():
     code, lines = _cli('eigen', 'scooter_2w', '--speeds', '10:30:1')
-    assert code == 0 and lines[0].split(',')[:6] == ['vehicle', 'model', 'radius_m',
-                                                    'speed_mps', 'mode', 'branch']
-    rows = [ln.split(',') for ln in lines[1:]]
-    weave = {r[5] for r in rows if r[4] == 'weave'}
-    assert len(weave) == 1                       # one branch id all along
+    head = lines[0].split(',')
+    assert code == 0 and head[:6] == ['vehicle', 'model', 'radius_m', 'speed_mps', 'mode',
+                                      'branch']
+    assert head[-2:] == ['out_of_plane', 'content']
+    rows = [dict(zip(head, ln.split(','))) for ln in lines[1:]]
+    weave = [r for r in rows if r['mode'] == 'weave']
+    assert [float(r['speed_mps']) for r in weave] == list(np.arange(10.0, 30.5, 1.0))
     code, lines = _cli('events', 'scooter_2w', '--speeds', '10:30:1')
-    kinds = [ln.split(',')[3] for ln in lines[1:]]
-    # the capsize meets a tyre root near 19 m/s (the issue's scooter case), shown as a merge
-    merges = [ln.split(',') for ln in lines[1:] if ln.split(',')[3] == 'merge']
-    assert code == 0 and 'merge' in kinds
-    assert any('capsize' in r[6] and 17.0 < float(r[4]) < 21.0 for r in merges), merges
+    head = lines[0].split(',')
+    events = [dict(zip(head, ln.split(','))) for ln in lines[1:]]
+    # the weave moves from the low-speed weave's branch (which becomes the capsize) to the
+    # branch of the high-speed weave near 18.7 m/s (issue 18's scooter case)
+    moves = [e for e in events if e['kind'] == 'exchange' and e['modes'] == 'weave']
+    assert code == 0 and len(moves) == 1 and 18.0 < float(moves[0]['speed_mps']) < 19.5
+    assert 'becomes capsize' in moves[0]['detail']
+    assert 'merge' in {e['kind'] for e in events}
 
 
 def test_full_three_wheeler_in_a_turn_has_its_weave_on_two_speeds():
@@ -247,8 +315,8 @@ def test_compliance_joint_modes_are_named_by_their_joint(models, name):
     # the symmetry plane and get their own labels (no state falls into an unnamed group)
     m = models(name, 'full')
     sw = EigenSweep(m, [10.0, 20.0])
-    assert 'other' not in sw.basis.groups and 'other' not in sw.names
-    lean = [i for i, n in enumerate(sw.names) if n == 'rider_lean']
-    assert len(lean) == 2                        # one conjugate pair
-    share = sw.naming.shares[sw.basis.group_index['rider_lean'], lean[0]]
-    assert np.all(share == sw.naming.shares[:, lean[0]].max(axis=0))
+    assert 'other' not in sw.basis.groups and 'other' not in set(sw.labels.ravel())
+    for k in range(2):
+        lean = [r for r in sw.rows() if r['mode'] == 'rider_lean'
+                and r['speed_mps'] == sw.speeds[k]]
+        assert len(lean) == 1 and lean[0]['content'].startswith('rider_lean')

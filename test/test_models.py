@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from mp3_analysis import modes as modal
+from mp3_sim import modes as modal
 from mp3_sim.trim import sweep
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle

@@ -5,7 +5,7 @@
 Everything the robustness study asks of the eigen sweeps and of the paper's conclusion checks
 goes through this module, so that a change of the study is one edit here. It drives
 :class:`mp3_analysis.study.sweeps.Study` with the sample's overrides and the chosen speed grid:
-critical speeds come from its named branches (:meth:`Study.crossings`), each conclusion's
+critical speeds come from its modes (:meth:`Study.crossings`), each conclusion's
 verdict from the study's claims table (:func:`mp3_analysis.study.claims.conclusions`, by id),
 and the number behind each verdict from the same cached branches (:data:`CLAIMS`: the table
 holds it as text only).

@@ -7,7 +7,7 @@
 * steady turns at R = 13 m (Figs. 4-5: roll, steer, steering torque against speed);
 * eigenvalues against speed in straight running (Figs. 6-7), with the three-wheeler's
   steering damping doubled (Figs. 8-9), and in steady turns at R = 100 m (Figs. 10-11) and
-  R = 13 m (Figs. 12-13), all with the simplified models, as the paper, drawn per branch;
+  R = 13 m (Figs. 12-13), all with the simplified models, as the paper, drawn per mode;
 * root loci (real against imaginary part, speed as colour) of every case;
 * the same figures with the full 14-DOF models (the paper's announced future work), and
   phasor diagrams of the weave and wobble mode shapes;

@@ -39,12 +39,12 @@ def _fmt(v, top):
 
 
 def _zeta(st, name, mode, lo, hi, overrides=None, variant='simplified'):
-    """Mean damping ratio of a named branch over [lo, hi] m/s (nan when absent)."""
+    """Mean damping ratio of a mode over [lo, hi] m/s (nan when absent)."""
     v, z = st.series(name, variant, mode, overrides=overrides)
     if z is None:
         return float('nan')
     sel = _in(v, lo, hi)
-    return float(np.mean(-z.real[sel] / np.abs(z[sel])))
+    return float(np.nanmean(-z.real[sel] / np.abs(z[sel])))
 
 
 def c1_weave_3w(st, variant):
@@ -52,11 +52,11 @@ def c1_weave_3w(st, variant):
     v, z = st.series('mp3', variant, 'weave')
     lo, hi = C1_RANGE
     sel = _in(v, lo, hi)
-    worst = float(np.max(z.real[sel]))
+    worst = float(np.nanmax(z.real[sel]))
     below = _first(st.crossings('mp3', variant), 'weave', 'stabilising')
-    low = float(np.max(z.real[v < lo])) if np.any(v < lo) else float('nan')
+    low = float(np.nanmax(z.real[v < lo])) if np.any(v < lo) else float('nan')
     return _row('C1', 'Three-wheeler weave is stable over the whole examined speed range.',
-                'largest real part of the mp3 weave branch', C1_RANGE, '< 0 1/s',
+                'largest real part of the mp3 weave', C1_RANGE, '< 0 1/s',
                 f'{worst:+.3f} 1/s', worst < 0,
                 note=f'Low-speed weave reported separately: below {lo:g} m/s its largest real '
                      f'part is {low:+.2f} 1/s; it becomes stable at '
@@ -68,7 +68,7 @@ def c2_weave_2w(st, variant):
     v2 = _first(st.crossings('scooter_2w', variant), 'weave')
     top = st.speeds(math.inf)[-1]
     return _row('C2', 'The two-wheeler weave becomes unstable at about 40 m/s.',
-                'speed where the scooter_2w weave branch destabilises',
+                'speed where the scooter_2w weave destabilises',
                 (1.0, top), '30-50 m/s', _fmt(v2, top), v2 is not None and 30 <= v2 <= 50)
 
 
@@ -79,7 +79,7 @@ def c3_wobble_lower(st, variant):
     v2 = _first(st.crossings('scooter_2w', variant), 'wobble')
     claim = "Three-wheeler wobble becomes unstable at a lower speed than the two-wheeler's."
     if v3 is not None or v2 is not None:
-        return _row('C3', claim, 'speed where each wobble branch destabilises', (1.0, top),
+        return _row('C3', claim, 'speed where each wobble destabilises', (1.0, top),
                     'mp3 < scooter_2w', f'mp3 {_fmt(v3, top)}, scooter_2w {_fmt(v2, top)}',
                     v3 is not None and (v2 is None or v3 < v2))
     z3, z2 = (_zeta(st, n, 'wobble', *ZETA_RANGE, variant=variant)
@@ -96,8 +96,8 @@ def c4_wobble_frequency(st, variant):
     diff = (z3.imag[sel] - z2.imag[sel]) / (2 * math.pi)
     return _row('C4', 'Above 20 m/s the three-wheeler wobble has a somewhat higher frequency.',
                 'smallest wobble frequency difference mp3 - scooter_2w', (20.0, v[-1]),
-                '> 0 Hz', f'{np.min(diff):+.2f} Hz (median {np.median(diff):+.2f} Hz)',
-                np.min(diff) > 0)
+                '> 0 Hz', f'{np.nanmin(diff):+.2f} Hz (median {np.nanmedian(diff):+.2f} Hz)',
+                np.nanmin(diff) > 0)
 
 
 def c5_damped_wobble(st, variant):
@@ -130,9 +130,9 @@ def c6_damping_weave(st, variant):
         v, a = st.series('mp3', variant, mode)
         _v, b = st.series('mp3', variant, mode, overrides=DAMPED)
         sel = _in(v, *C1_RANGE)
-        out[mode] = float(np.max(np.abs(a[sel] - b[sel])))
+        out[mode] = float(np.nanmax(np.abs(a[sel] - b[sel])))
     return _row('C6', 'Steering damping barely changes weave; it mainly affects wobble.',
-                'largest eigenvalue change of the mp3 branch with 2x steering damping',
+                'largest eigenvalue change of the mp3 mode with 2x steering damping',
                 C1_RANGE, 'weave < wobble', f'weave {out["weave"]:.3f} 1/s, wobble '
                 f'{out["wobble"]:.3f} 1/s', out['weave'] < out['wobble'])
 
@@ -144,7 +144,7 @@ def c7_damped_frequencies(st, variant):
         v, a = st.series('mp3', variant, 'wobble', overrides=ov)
         _v, b = st.series('scooter_2w', variant, 'wobble')
         sel = _in(v, *ZETA_RANGE)
-        diffs.append(float(np.mean(np.abs(a.imag[sel] - b.imag[sel]))) / (2 * math.pi))
+        diffs.append(float(np.nanmean(np.abs(a.imag[sel] - b.imag[sel]))) / (2 * math.pi))
     return _row('C7', 'With doubled steering damping the wobble frequencies of the two vehicles '
                 'become very similar.', 'mean |wobble frequency mp3 - scooter_2w|', ZETA_RANGE,
                 '2x below half of 1x', f'1x {diffs[0]:.3f} Hz, 2x {diffs[1]:.3f} Hz',
@@ -157,14 +157,14 @@ def c_turns(st, variant, radius, close):
     dist = []
     for mode in ('capsize', 'weave', 'wobble'):
         sa, sb = a.mode_series(mode), b.mode_series(mode)
-        if sa is not None and sb is not None:
-            dist.extend(np.abs(sa - sb) / np.maximum(1.0, np.abs(sb)))
+        both = np.isfinite(sa) & np.isfinite(sb)     # where both vehicles have the mode
+        dist.extend(np.abs(sa - sb)[both] / np.maximum(1.0, np.abs(sb[both])))
     d = float(np.median(dist)) if dist else float('nan')
     claim = (f'At R = {radius:g} m the eigenvalues of the two vehicles are '
              + ('close (low speed).' if close else 'different (high speed, gyroscopic '
                 'effects).'))
     return _row('C8' if close else 'C9', claim,
-                'median relative distance of the capsize, weave and wobble branches',
+                'median relative distance of the capsize, weave and wobble modes',
                 (a.speeds[0], a.speeds[-1]), '< 0.25' if close else '>= 0.1', f'{d:.2f}',
                 d < 0.25 if close else d >= 0.1)
 

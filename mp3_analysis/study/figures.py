@@ -1,9 +1,10 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""The study's figures: steady turns, eigenvalues per branch, root loci, mode shapes.
+"""The study's figures: steady turns, eigenvalues per mode, root loci, mode shapes.
 
-Figs. 4-5 (steady turns), Figs. 6-13 (eigenvalues against speed, one line per named branch),
-root loci and mode-shape phasors. Each figure is a PNG with the CSV of its data beside it.
+Figs. 4-5 (steady turns), Figs. 6-13 (eigenvalues against speed, one curve per mode over the
+grey branches), root loci and mode-shape phasors. Each figure is a PNG with the CSV of its
+data beside it.
 
 Figures stay under 3000 px on a side (at most 10 x 8 in at 110 dpi, labels inside the axes).
 """
@@ -14,7 +15,7 @@ import os
 
 import numpy as np
 
-from mp3_analysis.modes import MAIN
+from mp3_sim.modes import MAIN
 from mp3_analysis.study.sweeps import VEHICLES
 
 COLORS = {'capsize': 'tab:green', 'weave': 'tab:blue', 'wobble': 'tab:red'}
@@ -107,11 +108,12 @@ def eigen_rows(st, name, variant, radius, overrides):
 
 
 def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
-    """Real parts and frequencies against speed, one line per named branch (no jumps).
+    """Real parts and frequencies against speed, one curve per *mode* (docs/numerics.md).
 
-    The other branches are drawn thin and grey behind, so an exchange with a named branch is
-    visible where it happens; merges and splits (o) and character exchanges (x) of the named
-    branches are marked.
+    Each of capsize, weave and wobble is drawn on the root that is that mode at each speed,
+    so a curve labelled weave is the weave wherever it spans; every branch (eigenvalue
+    continuity) is drawn thin and grey underneath. Where a mode changes branch (x), appears
+    or vanishes (|) or its root merges or splits (o), the curve is marked.
     """
     import matplotlib.pyplot as plt
     rows = []
@@ -121,15 +123,10 @@ def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
         ov = overrides_3w if name == 'mp3' else None
         sw = st.eigen(name, variant, radius, ov)
         rows += eigen_rows(st, name, variant, radius, ov)
-        lam = sw.branches.grid(sw.branches.lam)
-        for i, mode in enumerate(sw.names):
-            z = np.where(lam[i].imag < 0, np.conj(lam[i]), lam[i])
-            if mode in MAIN:
-                kw = dict(color=COLORS[mode], label=f'{mode}, {label}', lw=1.6)
-            elif mode != 'constraint':
-                kw = dict(color='0.8', lw=0.5, zorder=0)
-            else:
-                continue
+        _branches_grey(sw, ax_re, ax_im, style)
+        for mode in MAIN:
+            z = sw.mode_series(mode)
+            kw = dict(color=COLORS[mode], label=f'{mode}, {label}', lw=1.6)
             ax_re.plot(sw.speeds, z.real, style, **kw)
             ax_im.plot(sw.speeds, z.imag / (2 * math.pi), style, **kw)
         _mark_events(sw, ax_re, ax_im)
@@ -153,22 +150,30 @@ def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
          EIGEN_FIELDS)
 
 
-def _mark_events(sw, ax_re, ax_im):
-    """Mark merges/splits (o) and character exchanges (x) on the named branches."""
+def _branches_grey(sw, ax_re, ax_im, style):
+    """Every branch but the stiff constraints, thin and grey (eigenvalue continuity)."""
     lam = sw.branches.grid(sw.branches.lam)
-    for ev in sw.events:
-        if ev['kind'] not in ('merge', 'split', 'exchange'):
+    for i in range(lam.shape[0]):
+        if np.all(sw.labels[i] == 'constraint') or np.all(lam[i].imag < 0):
             continue
-        for b, mode in zip(ev['branches'].split(';'), ev['modes'].split(';')):
-            if mode not in MAIN:
-                continue
-            z = lam[int(b)]
-            re = np.interp(ev['speed_mps'], sw.speeds, z.real)
-            hz = np.interp(ev['speed_mps'], sw.speeds, np.abs(z.imag)) / (2 * math.pi)
-            mk = dict(marker='x' if ev['kind'] == 'exchange' else 'o', ms=5, mfc='none',
-                      color=COLORS[mode], ls='none')
-            ax_re.plot([ev['speed_mps']], [re], **mk)
-            ax_im.plot([ev['speed_mps']], [hz], **mk)
+        z = np.where(lam[i].imag < 0, np.conj(lam[i]), lam[i])
+        kw = dict(color='0.8', lw=0.5, zorder=0)
+        ax_re.plot(sw.speeds, z.real, style, **kw)
+        ax_im.plot(sw.speeds, z.imag / (2 * math.pi), style, **kw)
+
+
+def _mark_events(sw, ax_re, ax_im):
+    """Mark where a main mode changes branch (x), appears or vanishes (|), merges/splits (o)."""
+    markers = {'exchange': 'x', 'appear': '|', 'vanish': '|', 'merge': 'o', 'split': 'o'}
+    for ev in sw.events:
+        modes = [m for m in ev['modes'].split(';') if m in MAIN]
+        if ev['kind'] not in markers or not modes:
+            continue
+        hz = ev['im'] / (2 * math.pi)
+        mk = dict(marker=markers[ev['kind']], ms=6, mfc='none', color=COLORS[modes[0]],
+                  ls='none')
+        ax_re.plot([ev['speed_mps']], [ev['re']], **mk)
+        ax_im.plot([ev['speed_mps']], [hz], **mk)
 
 
 def root_locus(st, stem, radius, variant, overrides_3w=None):
@@ -182,14 +187,14 @@ def root_locus(st, stem, radius, variant, overrides_3w=None):
         sw = st.eigen(name, variant, radius, ov)
         rows += eigen_rows(st, name, variant, radius, ov)
         lam = sw.branches.grid(sw.branches.lam)
-        for i, mode in enumerate(sw.names):
-            if mode == 'constraint':
+        for i in range(lam.shape[0]):          # every root, speed as colour
+            if np.all(sw.labels[i] == 'constraint'):
                 continue
-            z = lam[i]
-            sc = ax.scatter(z.real, z.imag, c=sw.speeds, s=4 if mode in MAIN else 1.5,
-                            cmap='viridis', vmin=sw.speeds[0], vmax=sw.speeds[-1])
-            if mode in MAIN:
-                ax.plot(z.real, z.imag, color=COLORS[mode], lw=0.8, label=mode)
+            sc = ax.scatter(lam[i].real, lam[i].imag, c=sw.speeds, s=1.5, cmap='viridis',
+                            vmin=sw.speeds[0], vmax=sw.speeds[-1])
+        for mode in MAIN:                      # the modes, on whichever root carries them
+            z = sw.mode_series(mode)
+            ax.plot(z.real, z.imag, color=COLORS[mode], lw=1.0, label=mode)
         ax.axvline(0, color='k', lw=0.8)
         ax.set(xlim=(-30, 10), xlabel='real part (1/s)', title=f'{label}')
         ax.grid(True, alpha=0.3)
@@ -235,8 +240,8 @@ def mode_shapes(st, speed=20.0, variant='simplified'):
         m = st.model(name, variant)
         for j, mode in enumerate(('weave', 'wobble')):
             ax = axes[i][j]
-            b = sw.branch_of(mode)
-            if b is None:
+            b = int(sw.carrier(mode)[k])
+            if b < 0:
                 ax.set_title(f'{mode}: none, {label}', fontsize=9)
                 continue
             snap = sw.branches.snapshots[sw.branches.on_grid[k]]

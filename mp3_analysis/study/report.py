@@ -58,28 +58,35 @@ def markdown(st, claims, elapsed, pages=()):
 
 
 def _events_section(st):
-    """Table the merges, splits and character exchanges of the named branches, per sweep."""
+    """Return the short events table: the main modes changing branch, appearing, leaving.
+
+    Merges and splits of a root carrying one of them are listed too (the weave's birth);
+    the full list of every branch's events is what `mp3-stability events` prints.
+    """
     rows = []
     for key, sw in st.sweeps():
         _, name, variant, radius, ov = key
         for ev in sw.events:
-            if ev['kind'] == 'near_crossing' or not any(
-                    m in ('capsize', 'weave', 'wobble') for m in ev['modes'].split(';')):
+            main = [m for m in ev['modes'].split(';') if m in ('capsize', 'weave', 'wobble')]
+            if ev['kind'] == 'near_crossing' or not main:
                 continue
-            what = (f"{ev['from_kind']} -> {ev['to_kind']}" if ev['kind'] == 'exchange'
-                    else f"{ev['re']:+.2f} {ev['im']:+.2f}j 1/s")
+            what = ev['detail'] or f"{ev['re']:+.2f} {ev['im']:+.2f}j 1/s"
             rows.append(dict(sweep=f"{name} {variant} "
                              f"{'straight' if math.isinf(radius) else f'R={radius:g} m'}"
                              + (f" ({';'.join(ov)})" if ov else ''),
                              kind=ev['kind'], speed=f"{ev['speed_mps']:.2f}",
-                             modes=ev['modes'], what=what))
-    head = ['## Events of the named branches', '',
-            'A merge is two real roots becoming a pair, a split the reverse; an exchange is '
-            'a branch whose eigenvector content turns into another kind (the name stays with '
-            'the branch).', '']
+                             modes=main[0], what=what))
+    head = ['## Events of capsize, weave and wobble', '',
+            'A mode is what a root *is* at its speed (its eigenvector content and eigenvalue '
+            'against the vehicle\'s own scales); a branch is a root followed in speed. An '
+            'exchange is a mode moving from one branch to another (a veering or a '
+            'coalescence), appear and vanish a mode given to, or given up by, a root (e.g. '
+            'one that becomes mainly in-plane in a turn); a merge is two real roots becoming '
+            'a pair, a split the reverse. `mp3-stability events` lists every branch\'s '
+            'events.', '']
     return head + table(rows, (('sweep', 'sweep'), ('kind', 'event'),
-                               ('speed', 'speed (m/s)'), ('modes', 'branches'),
-                               ('what', 'eigenvalue / character'))) + ['']
+                               ('speed', 'speed (m/s)'), ('modes', 'mode'),
+                               ('what', 'what happens'))) + ['']
 
 
 def _driver_section(st):

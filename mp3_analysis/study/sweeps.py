@@ -115,14 +115,14 @@ class Study:
         return self.results[key]
 
     def crossings(self, name, variant, radius=math.inf, overrides=None):
-        """{mode: [(speed, direction)]} of the named branches of one sweep."""
+        """{mode: [(speed, direction)]}: where capsize, weave and wobble change stability."""
         out = {}
         for c in self.eigen(name, variant, radius, overrides).crossings():
             out.setdefault(c['mode'], []).append((c['speed_mps'], c['direction']))
         return out
 
     def series(self, name, variant, mode, radius=math.inf, overrides=None):
-        """(speeds, eigenvalues) of the branch named ``mode`` (None, None when absent)."""
+        """(speeds, eigenvalues) of ``mode`` (nan where absent; None, None if never there)."""
         sw = self.eigen(name, variant, radius, overrides)
         s = sw.mode_series(mode)
-        return (None, None) if s is None else (sw.speeds, s)
+        return (None, None) if not np.isfinite(s).any() else (sw.speeds, s)
