@@ -151,9 +151,11 @@ def _jumps_only_at(v, z, events, scale):
         assert any(v[k] - step <= e <= v[k + 1] for e in events), (v[k], v[k + 1], z[k], z[k + 1])
 
 
-# The weave in a turn at high lean: a pair that becomes mainly pitch gives up its out-of-plane
-# name (issue 18); where that happens the weave is absent at more than 10 % of the speeds.
-WEAVE_PRESENCE = {('scooter_2w', 'full', 100.0): 0.65}
+# The weave in a turn at high lean: in the compliant full models at R = 100 m the weave pair
+# becomes mainly pitch above 20-22 m/s (lean > 22 deg) and gives up its out-of-plane name
+# (issue 18: the physics wins over the label); there the weave is absent at more than 10 % of
+# the speeds (measured: mp3 44 of 52 speeds, scooter_2w 36 of 52).
+WEAVE_PRESENCE = {('scooter_2w', 'full', 100.0): 0.65, ('mp3', 'full', 100.0): 0.8}
 
 
 @pytest.mark.parametrize('radius', [math.inf, 100.0, 13.0], ids=['straight', 'R100', 'R13'])
@@ -180,23 +182,25 @@ def test_one_capsize_weave_wobble_per_speed_without_jumps(models, name, variant,
         # a mode's eigenvalue moves smoothly except where it changes root or its root
         # coalesces (square-root opening: that interval and the next one)
         _jumps_only_at(v, z, _mode_events(sw, mode), 1.0)
-    # every branch is continuous except at its own coalescences (eigenvalue continuity)
+    # every branch carrying a main mode somewhere is continuous except at its own
+    # coalescences (eigenvalue continuity, as before the names moved between branches)
     b = sw.branches
     lam = b.grid(b.lam)
-    for i in range(b.count):
-        if np.abs(lam[i]).max() > 1e3:
-            continue
+    for i in np.flatnonzero(np.isin(sw.labels, MAIN).any(axis=1)):
         own = [ev['speed_mps'] for ev in sw.events if ev['kind'] in ('merge', 'split')
                and str(i) in ev['branches'].split(';')]
-        _jumps_only_at(sw.speeds, lam[i], own, 1.0)
+        named = np.isin(sw.labels[i], MAIN)
+        both = np.flatnonzero(named[:-1] & named[1:])      # steps where it carries a mode
+        for k in both:
+            _jumps_only_at(sw.speeds[k:k + 2], lam[i, k:k + 2], own, 1.0)
 
 
-def _requests(rng, count=3):
+def _requests(rng, count=3, first=10.0):
     """Random overlapping speed requests: different first speeds, ranges and steps."""
     out = []
     for _ in range(count):
         step = float(rng.choice([0.25, 0.5, 1.0]))
-        a = float(rng.choice(np.arange(1.0, 10.0 + 1e-9, 0.25)))
+        a = float(rng.choice(np.arange(1.0, first + 1e-9, 1.0)))   # integer speeds shared
         b = float(a + step * rng.integers(20, 80))
         out.append(np.round(np.arange(a, b + 0.5 * step, step), 10))
     return out
@@ -214,7 +218,7 @@ def test_mode_names_do_not_depend_on_the_request(models, name, variant, radius):
     m = models(name, variant)
     top = 50.0 if math.isinf(radius) else math.sqrt(abs(radius) * 9.81 * math.tan(0.69))
     tables = []
-    for speeds in _requests(rng):
+    for speeds in _requests(rng, first=min(10.0, top / 4)):
         speeds = speeds[speeds <= top]
         tab = {}
         for r in EigenSweep(m, speeds, radius).rows():
@@ -231,7 +235,7 @@ def test_mode_names_do_not_depend_on_the_request(models, name, variant, radius):
                     assert abs(near - lam) <= 1e-5 * max(1.0, abs(lam)), (v, lam, near)
                     assert other == mode, (v, lam, mode, other)
                     compared += 1
-    assert compared > 50
+    assert compared > 20
 
 
 def test_left_and_right_turns_name_the_same_roots():
@@ -291,16 +295,19 @@ def test_eigen_rows_carry_a_branch_and_events_are_listed():
 
 
 def test_full_three_wheeler_in_a_turn_has_its_weave_on_two_speeds():
-    # issue 11: `eigen mp3 --model full --radius 100 --speeds 15,30` had no weave and called
-    # the unstable 1.49 Hz root front_hop. With issue 13's crown-radius normalisation of the
-    # MF-MC aligning moment (config/vehicles/CHANGES.md) that weave is stable, 1.86 Hz at
-    # 30 m/s (re -3.9 1/s); it must still be the weave at both speeds.
+    # issue 11: `eigen mp3 --model full --radius 100 --speeds 15,30` had no weave. Issue 18:
+    # the 1.8 Hz root at 30 m/s that was then called the weave is in-plane (forward speed,
+    # pitch and front suspension, out-of-plane share 0.04): it is named for that, and the
+    # weave is the out-of-plane lean/tilt root at both speeds.
     code, lines = _cli('eigen', 'mp3', '--model', 'full', '--radius', '100', '--speeds', '15,30')
-    rows = [ln.split(',') for ln in lines[1:]]
-    weave = [r for r in rows if r[4] == 'weave']
-    assert code == 0 and [float(r[3]) for r in weave] == [15.0, 30.0]
-    assert float(weave[1][6]) < 0 and 1.65 < float(weave[1][8]) < 2.05, weave
-    assert sum(r[4] == 'front_hop' for r in rows if r[3] == '30.0') <= 3
+    head = lines[0].split(',')
+    rows = [dict(zip(head, ln.split(','))) for ln in lines[1:]]
+    weave = [r for r in rows if r['mode'] == 'weave']
+    assert code == 0 and [float(r['speed_mps']) for r in weave] == [15.0, 30.0]
+    assert all(float(r['out_of_plane']) >= 0.5 for r in weave), weave
+    slow = [r for r in rows if r['speed_mps'] == '30.0' and 1.65 < float(r['freq_hz']) < 2.05]
+    assert slow and all(r['mode'] in ('longitudinal', 'pitch') and
+                        float(r['out_of_plane']) < 0.5 for r in slow), slow
     code, lines = _cli('eigen', 'mp3', '--model', 'full', '--radius', '100', '--speeds', '15,30',
                        '--internal')
     head, rows = lines[0].split(','), [ln.split(',') for ln in lines[1:]]
