@@ -36,8 +36,8 @@ def test_contracts_catch_a_core_importing_rclpy(tmp_path):
                         ignore=shutil.ignore_patterns('__pycache__'))
     shutil.copy(f'{REPO}/.importlinter', tmp_path / '.importlinter')
     (tmp_path / 'mp3_driver' / 'probe.py').write_text(
-        '"""Probe."""\nimport rclpy\nimport mp3_analysis.modes\n')
+        '"""Probe."""\nimport rclpy\nimport mp3_analysis.stability\n')
     res = _lint_imports(tmp_path)
     assert res.returncode != 0
     assert 'mp3_driver is not allowed to import rclpy' in res.stdout, res.stdout
-    assert 'mp3_driver.probe -> mp3_analysis.modes' in res.stdout, res.stdout
+    assert 'mp3_driver.probe -> mp3_analysis.stability' in res.stdout, res.stdout
