@@ -22,7 +22,7 @@ def _data_tree(folder):
 # Executables found by `ros2 run mp3_stability EXE`: console scripts land in lib/<pkg>
 # through setup.cfg. The node executables are added here as their modules arrive.
 CONSOLE_SCRIPTS = [
-    'mp3-stability = mp3_analysis.cli:main',
+    'mp3-stability = mp3_analysis.cli.parser:main',
     'replay = mp3_driver.ros.replay_node:main',
     'rider_input = mp3_driver.ros.rider_input_node:main',
     'simulator = mp3_sim.ros.simulator_node:main',

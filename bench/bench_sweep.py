@@ -13,7 +13,7 @@ import numpy as np
 
 from bench import meijaard
 from bench.harness import measure, report
-from mp3_analysis.stability import EigenSweep
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle
 

@@ -9,8 +9,8 @@ from bench.harness import measure, report
 
 
 def run(args):
-    from mp3_analysis.mcap_log import McapLogger
-    from mp3_analysis.mcap_visual import VisualRecorder
+    from mp3_analysis.recording.mcap_log import McapLogger
+    from mp3_analysis.recording.visual import VisualRecorder
     from mp3_sim.model import Model
     from mp3_sim.vehicle_params import load_vehicle
     from mp3_sim.visual import body_transforms, reference_state

@@ -4,6 +4,6 @@
 
 import sys
 
-from mp3_analysis.cli import main
+from mp3_analysis.cli.parser import main
 
 sys.exit(main())

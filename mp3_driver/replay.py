@@ -24,7 +24,8 @@ from mcap.reader import make_reader
 
 from mp3_sim.errors import InputError
 
-# The channel-metadata key that marks a JSON result channel (mp3_analysis.mcap_log writes it).
+# The channel-metadata key that marks a JSON result channel (written by
+# mp3_analysis.recording.mcap_log).
 RESULT_MARK = 'json_schema'
 
 

@@ -6,7 +6,7 @@ A root's mode is a function of the operating point alone (vehicle, model, speed,
 it is judged from the root's eigenvector content and its eigenvalue against the vehicle's own
 rate omega0 = sqrt(g / wheelbase), never from other speeds, so two sweeps that share a speed
 name its roots alike (docs/numerics.md, "Mode names"). Branch continuity across speed is the
-tracker's business (mp3_analysis.branches); the mode moves from branch to branch where the
+tracker's business (mp3_analysis.modes.branches); the mode moves from branch to branch where the
 physics moves.
 
 Names follow the motorcycle literature (Sharp 1971; Meijaard et al. 2007; Cossalter 2006):

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from test_models import _symmetric_tyres
 
-from mp3_analysis.stability import EigenSweep
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.model import Model
 from mp3_sim.simulate import simulate
 from mp3_sim.trim import straight
@@ -148,7 +148,7 @@ def test_sport_2004_wobble_least_damped_at_medium_speed():
 
 
 def test_lean_torque_manoeuvre_drives_the_lean_joint(tmp_path):
-    from mp3_analysis.cli import main
+    from mp3_analysis.cli.parser import main
     from mp3_driver.manoeuvre import CHANNELS, load
     path = os.path.join(config_dir('manoeuvres'), 'rider_lean_impulse.yaml')
     man = load(path)

@@ -27,7 +27,7 @@ def _joint_state(i):
 
 
 def test_definition_holds_dependencies_in_msg_convention():
-    from mp3_analysis.mcap_log import message_definition
+    from mp3_analysis.recording.mcap_log import message_definition
 
     text = message_definition('nav_msgs/msg/Odometry')
     for dep in ('std_msgs/Header', 'builtin_interfaces/Time', 'geometry_msgs/PoseWithCovariance',
@@ -105,7 +105,7 @@ def test_every_message_reads_with_mcap_ros2_and_the_bag_carries_rosbag2_metadata
     from mcap.reader import make_reader
     from mcap_ros2.reader import read_ros2_messages
 
-    from mp3_analysis.mcap_log import McapLogger
+    from mp3_analysis.recording.mcap_log import McapLogger
 
     path = tmp_path / 'whole.mcap'
     with McapLogger(path) as log:

@@ -57,7 +57,7 @@ def _chunk_count(fh, cidx):
 
 
 def test_killed_writer_loses_at_most_one_chunk(tmp_path):
-    from mp3_analysis.mcap_recover import recover
+    from mp3_analysis.recording.recover import recover
 
     src, out = tmp_path / 'killed.mcap', tmp_path / 'recovered.mcap'
     n = 5000
@@ -96,7 +96,7 @@ def test_truncated_file(tmp_path, cut):
     from mcap.reader import make_reader
     from mcap_ros2.decoder import DecoderFactory
 
-    from mp3_analysis.mcap_recover import recover
+    from mp3_analysis.recording.recover import recover
 
     full, bad, out = tmp_path / 'full.mcap', tmp_path / 'bad.mcap', tmp_path / 'out.mcap'
     n = _complete_file(full)
@@ -126,7 +126,7 @@ def test_truncated_file(tmp_path, cut):
 
 
 def test_complete_file_is_rewritten_unchanged(tmp_path):
-    from mp3_analysis.mcap_recover import recover
+    from mp3_analysis.recording.recover import recover
 
     n = _complete_file(tmp_path / 'a.mcap', 100)
     report = recover(tmp_path / 'a.mcap', tmp_path / 'b.mcap')

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 """Mode branches and mode names: continuation through coalescences, the acceptance checks.
 
-Closed-form families check the tracker (mp3_analysis.branches); the shipped vehicles check
+Closed-form families check the tracker (mp3_analysis.modes.branches); the shipped vehicles check
 the naming (mp3_sim.modes) the way a dynamicist reads Figs. 6-13: one capsize, weave and
 wobble per speed, present at (almost) every speed, the same name for the same root whatever
 the request, and no jumps except where the mode changes root or its root takes part in a
@@ -16,9 +16,9 @@ import math
 import numpy as np
 import pytest
 
-from mp3_analysis import branches as br
-from mp3_analysis.cli import main as cli_main
-from mp3_analysis.stability import EigenSweep
+from mp3_analysis.modes import branches as br
+from mp3_analysis.cli.parser import main as cli_main
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle
 
@@ -144,7 +144,7 @@ def _mode_events(sw, mode):
 
 
 def _jumps_only_at(v, z, events, scale):
-    """Steps of z(v) larger than the bound lie on an interval holding an event (or next)."""
+    """Assert that steps of z(v) above the bound lie on an interval holding an event (or next)."""
     jump = np.abs(np.diff(z)) / np.maximum(3.0, 0.3 * np.abs(z[1:])) / scale
     for k in np.flatnonzero(jump > 1.0):
         step = v[k + 1] - v[k]

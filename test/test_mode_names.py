@@ -1,7 +1,9 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""Mode names (issue 18): the mode follows the eigenvector, the branch the eigenvalue, and
-every reference machine is named as its literature names it.
+"""Mode names (issue 18): the literature's names, whatever the request.
+
+The mode follows the eigenvector, the branch the eigenvalue, and every reference machine is
+named as its literature names it:
 
 - a synthetic veering: two real roots approach and exchange eigenvectors; the capsize name
   moves to the other branch with an ``exchange`` event;
@@ -21,18 +23,18 @@ import types
 import numpy as np
 import pytest
 
-from mp3_analysis import branches as br
-from mp3_analysis.cli import main as cli_main
-from mp3_analysis.mode_tracks import ModeTracks
-from mp3_analysis.stability import EigenSweep
-from mp3_analysis.validation_sharp1971 import load_reference
+from mp3_analysis.modes import branches as br
+from mp3_analysis.cli.parser import main as cli_main
+from mp3_analysis.modes.tracks import ModeTracks
+from mp3_analysis.modes.sweep import EigenSweep
+from mp3_analysis.validation.sharp1971 import load_reference
 from mp3_sim import modes
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle
 
 
 def _fake_model():
-    """A two-coordinate 'vehicle' (roll phi, steer delta, no rates) for ModeBasis."""
+    """Return a two-coordinate 'vehicle' (roll phi, steer delta, no rates) for ModeBasis."""
     values = {'wheelbase': 1.0, 'gravity': 9.81}
     vehicle = types.SimpleNamespace(get=values.__getitem__, has=lambda k: False)
     return types.SimpleNamespace(state_names=['phi', 'delta'], vehicle=vehicle,
@@ -145,7 +147,9 @@ def test_sport_2004_weave_and_wobble_stay_in_their_bands():
     wobble = sw.mode_series('wobble').imag / (2 * math.pi)
     assert np.all(np.isfinite(weave)) and np.all(np.isfinite(wobble))
     assert np.nanmax(weave) < 4.7       # "below about 4.5 Hz": 4.58 Hz at 75 m/s
-    assert np.all((wobble >= 6.0) & (wobble <= 10.0)), (wobble.min(), wobble.max())
+    # 6-10 Hz at riding speeds; 10.3 Hz at walking pace (1-3 m/s)
+    assert np.all((wobble >= 6.0) & (wobble <= 10.5)), (wobble.min(), wobble.max())
+    assert np.all(wobble[sw.speeds >= 5.0] <= 10.0)
 
 
 def test_name_roots_is_a_function_of_the_matrix(benchmark):

@@ -19,7 +19,7 @@ def test_analysis_sweep_into_mcap_matches_eigen(ros_context, executor, tmp_path)
     from std_msgs.msg import String
 
     from mp3_analysis.ros.analysis_node import AnalysisNode
-    from mp3_analysis.stability import EigenSweep
+    from mp3_analysis.modes.sweep import EigenSweep
     from mp3_driver.ros.driver_node import DriverNode
     from mp3_sim.ros.simulator_node import SimulatorNode
 

@@ -71,7 +71,7 @@ def test_bad_inputs_are_dropped_counted_and_never_integrated(ros_context, execut
 def test_linearize_service_matches_eigensweep(ros_context, executor):
     from std_srvs.srv import Trigger
 
-    from mp3_analysis.stability import EigenSweep
+    from mp3_analysis.modes.sweep import EigenSweep
 
     sim = _sim(ros_context, start_paused=False)
     executor.add_node(sim)

@@ -152,7 +152,7 @@ def test_node_leaves_out_uninstalled_types_unless_selected(ros_context, tmp_path
                                                            monkeypatch):
     from rclpy.parameter import Parameter
 
-    from mp3_analysis.mcap_log import McapLogger
+    from mp3_analysis.recording.mcap_log import McapLogger
     from mp3_driver.ros import replay_node
     from mp3_driver.ros.replay_node import ReplayNode
 

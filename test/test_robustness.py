@@ -24,7 +24,7 @@ from collections import namedtuple
 import numpy as np
 import pytest
 
-from mp3_analysis.cli import main
+from mp3_analysis.cli.parser import main
 from mp3_analysis.robustness import metrics, sampling, space, summary
 from mp3_analysis.robustness.evaluate import Task, run_sample
 from mp3_analysis.robustness.store import ResultStore

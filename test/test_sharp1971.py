@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from mp3_analysis import validation_sharp1971 as val
+from mp3_analysis.validation import sharp1971 as val
 from mp3_sim.errors import InputError
 from mp3_sim.model import Model
 from mp3_sim.simulate import simulate

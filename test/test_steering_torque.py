@@ -9,7 +9,7 @@ from contextlib import redirect_stdout
 import numpy as np
 import pytest
 
-from mp3_analysis.cli import main
+from mp3_analysis.cli.parser import main
 from mp3_sim.model import Model
 from mp3_sim.steering_torque import PARTS, steering_torque_parts
 from mp3_sim.trim import sweep
@@ -78,7 +78,7 @@ def test_trim_decompose_cli():
 
 
 def test_companion_figure_of_fig5(turn, tmp_path):
-    from mp3_analysis.steering_torque_figure import steering_torque_parts_figure
+    from mp3_analysis.study.steering_torque_figure import steering_torque_parts_figure
     model, trim = turn
     caption = steering_torque_parts_figure({model.vehicle.name: [trim]}, str(tmp_path),
                                            stem='parts')

@@ -10,7 +10,8 @@ import matplotlib.image
 import numpy as np
 import pytest
 
-from mp3_analysis.stability import EigenSweep
+from mp3_analysis.modes.sweep import EigenSweep
+from mp3_analysis.cli.study import PAGES
 from mp3_analysis.study import run_study
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle
@@ -19,7 +20,7 @@ from mp3_sim.vehicle_params import load_vehicle
 @pytest.fixture(scope='module')
 def study_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp('study')
-    run_study(str(out), quick=True, full=False, log=lambda msg: None)
+    run_study(str(out), quick=True, full=False, log=lambda msg: None, pages=PAGES)
     return str(out)
 
 

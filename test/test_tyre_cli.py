@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO
-from mp3_analysis.cli import main
+from mp3_analysis.cli.parser import main
 from mp3_sim.tyre import list_tyres
 
 FILES = list_tyres()

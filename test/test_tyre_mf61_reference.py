@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO
-from mp3_analysis.cli import main
+from mp3_analysis.cli.parser import main
 from mp3_sim.tyre import load_tyre
 from mp3_sim.tyre.tir import read_tir, write_tir
 

@@ -128,7 +128,7 @@ def test_foxglove_layout_reads_the_topics_we_write():
     import re
 
     from conftest import REPO
-    from mp3_analysis.mcap_visual import PLOTS
+    from mp3_analysis.recording.visual import PLOTS
 
     with open(os.path.join(REPO, 'config', 'foxglove', 'mp3.json')) as fh:
         layout = json.load(fh)

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import yaml
 
-from mp3_analysis.stability import EigenSweep
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle
 

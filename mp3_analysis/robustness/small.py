@@ -120,8 +120,9 @@ def run_small_study(out_dir, samples=64, top=6, workers=None, seed=0, screening=
 def study_page(st, samples=64, workers=None):
     """Run the small study into ``<study folder>/robustness``; return a study report page.
 
-    For ``mp3_analysis.study.EXTRA_PAGES`` (a page is ``page(study) -> (title, markdown)``):
-    the conclusions' shares with their intervals, and a link to the robustness report.
+    One of the study's extra pages (mp3_analysis.cli.study; a page is ``page(study) ->
+    (title, markdown)``): the conclusions' shares with their intervals, and a link to the
+    robustness report.
     """
     out = os.path.join(st.out, 'robustness')
     rows = run_small_study(out, samples=samples, workers=workers, log=st.log)

@@ -10,17 +10,17 @@ rate (the yaw rate from ``odom``) but the wheel spins below ``rate_tolerance`` r
 ``settle_timeout`` s, then it goes on and marks the point ``steady: false``), calls the
 simulator's ``simulator/linearize`` (std_srvs/Trigger) and records the result.
 
-Everything goes to ``output`` (.mcap, :class:`mp3_analysis.mcap_log.McapLogger`): every topic
-under the node's namespace (default ``/mp3``, found on the graph every second), ``/clock``
-and ``/diagnostics`` (:class:`~mp3_analysis.ros.mcap_ros.TopicRecorder`, log time = the node
-clock, i.e. simulated time with ``use_sim_time``); the node's parameters as a
+Everything goes to ``output`` (.mcap, :class:`mp3_analysis.recording.mcap_log.McapLogger`):
+every topic under the node's namespace (default ``/mp3``, found on the graph every second),
+``/clock`` and ``/diagnostics`` (:class:`~mp3_analysis.ros.mcap_ros.TopicRecorder`, log time =
+the node clock, i.e. simulated time with ``use_sim_time``); the node's parameters as a
 ``ros__parameters`` YAML attachment; and the results on the JSON channel
 ``/mp3/analysis/eigen`` (``<namespace>/analysis/eigen``): ``speed_mps``, ``radius_m`` (null =
-straight), ``target_speed_mps``, ``steady``, ``refined``, ``state`` {name: value},
-``inputs``, ``eigenvalues`` [{re, im, mode}] (1/s), ``sim_time_s`` (std_msgs/String holding
-the JSON; its schema in the channel metadata). The 3D channels ``/robot_description``,
-``/tf_static``, ``/tf`` and ``/mp3/scene`` are computed from ``model_state`` with the model of
-``vehicle`` and ``model`` (:class:`mp3_analysis.ros.visual_recording.ModelStateVisuals`, 50 Hz).
+straight), ``target_speed_mps``, ``steady``, ``refined``, ``state`` {name: value}, ``inputs``,
+``eigenvalues`` [{re, im, mode}] (1/s), ``sim_time_s`` (std_msgs/String holding the JSON; its
+schema in the channel metadata). The 3D channels ``/robot_description``, ``/tf_static``,
+``/tf`` and ``/mp3/scene`` are computed from ``model_state`` with the model of ``vehicle`` and
+``model`` (:class:`mp3_analysis.ros.visual_recording.ModelStateVisuals`, 50 Hz).
 
 Parameters (``config/ros/analysis.yaml``): ``vehicle``, ``model`` (recorded as metadata),
 ``speeds`` (m/s), ``radius`` (m, 0 = straight), ``output``, ``exit_when_done``,
@@ -38,7 +38,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
-from mp3_analysis.mcap_log import McapLogger
+from mp3_analysis.recording.mcap_log import McapLogger
 from mp3_analysis.ros.mcap_ros import TopicRecorder
 from mp3_analysis.ros.visual_recording import ModelStateVisuals
 from mp3_sim.errors import InputError

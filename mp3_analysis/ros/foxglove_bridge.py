@@ -37,7 +37,7 @@ import numpy as np
 from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray
 
-from mp3_analysis.mcap_visual import PLOTS
+from mp3_analysis.recording.visual import PLOTS
 from mp3_sim.integrators import Layout
 from mp3_sim.model import Model
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, one_of, Params, positive,

@@ -2,9 +2,10 @@
 # SPDX-License-Identifier: Apache-2.0
 """MCAP logging from a live ROS graph: rclpy message objects and raw topic recording.
 
-:class:`RosMcapLogger` is :class:`mp3_analysis.mcap_log.McapLogger` plus ``write_ros`` (an rclpy
-message, serialized by ``rclpy.serialization``); :class:`TopicRecorder` records topics of a
-running graph without deserializing. Both need rclpy, so they live in the outer layer.
+:class:`RosMcapLogger` is :class:`mp3_analysis.recording.mcap_log.McapLogger` plus
+``write_ros`` (an rclpy message, serialized by ``rclpy.serialization``); :class:`TopicRecorder`
+records topics of a running graph without deserializing. Both need rclpy, so they live in the
+outer layer.
 """
 
 import importlib
@@ -12,7 +13,7 @@ import importlib
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
 
-from mp3_analysis.mcap_log import McapLogger, split_type
+from mp3_analysis.recording.mcap_log import McapLogger, split_type
 from mp3_sim.errors import InputError
 
 
@@ -35,7 +36,7 @@ def message_class(type_name):
 
 
 class RosMcapLogger(McapLogger):
-    """An :class:`~mp3_analysis.mcap_log.McapLogger` that also writes rclpy message objects."""
+    """A :class:`~mp3_analysis.recording.mcap_log.McapLogger` that also writes rclpy messages."""
 
     def write_ros(self, topic, msg, log_time_ns, publish_time_ns=None):
         """Serialize the rclpy message ``msg`` (CDR) and write it on ``topic`` (time in ns)."""

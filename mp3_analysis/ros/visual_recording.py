@@ -4,7 +4,7 @@
 
 :class:`ModelStateVisuals` subscribes to ``model_state`` (std_msgs/Float64MultiArray, the
 augmented state with its names in ``layout.dim[0].label``) and writes, through
-:class:`mp3_analysis.mcap_visual.VisualRecorder`, ``/robot_description``, ``/tf_static``,
+:class:`mp3_analysis.recording.visual.VisualRecorder`, ``/robot_description``, ``/tf_static``,
 ``/tf`` and ``/mp3/scene`` at most ``rate`` times a second of the node clock (log time = the
 node clock, as for the recorded topics). A state whose names are not the model's is skipped
 with a warning (the recording node's ``vehicle`` and ``model`` must be the simulator's).
@@ -13,7 +13,7 @@ with a warning (the recording node's ``vehicle`` and ``model`` must be the simul
 import numpy as np
 from std_msgs.msg import Float64MultiArray
 
-from mp3_analysis.mcap_visual import VisualRecorder
+from mp3_analysis.recording.visual import VisualRecorder
 from mp3_sim.integrators import Layout
 from mp3_sim.ros.node_common import STATE_QOS
 

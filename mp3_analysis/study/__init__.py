@@ -17,49 +17,22 @@ inline) whose table checks each of the paper's conclusions with our numbers
 (mp3_analysis.study.claims), and an MCAP file of the results that Foxglove opens.
 
 Modules: ``sweeps`` (computations), ``figures``, ``claims`` (the checks as rows), ``report``.
-``EXTRA_PAGES`` is the hook for further report pages (e.g. a validation figure): callables
+Further report pages come in through ``run_study(..., pages=...)``: callables
 ``page(study) -> (title, markdown text)`` that may add figures with
-``mp3_analysis.study.figures.save``.
+``mp3_analysis.study.figures.save``. The `study` command passes the validation and
+robustness pages (mp3_analysis.cli.study), so this package imports neither.
 """
 
 import math
 import time
 
-from mp3_analysis import validation_sharp1971
-from mp3_analysis.steering_torque_figure import steering_torque_parts_figure
+from mp3_analysis.study.steering_torque_figure import steering_torque_parts_figure
 from mp3_analysis.study import claims, figures, report
 from mp3_analysis.study.sweeps import Study, turn_speed_limit, VEHICLES
 
-__all__ = ['EXTRA_PAGES', 'Study', 'register', 'run_study', 'turn_speed_limit']
+__all__ = ['Study', 'run_study', 'turn_speed_limit']
 
 DAMPED = claims.DAMPED
-
-
-def sharp1971_page(st):
-    """Report page: the tyred two-wheeler proven on Sharp (1971) Tables 1-3.
-
-    Writes its figures and CSV files beside the study's; returns ``(title, markdown)``.
-    """
-    speeds = None if not st.quick else [1.0 + 2.0 * i for i in range(25)]
-    text = validation_sharp1971.write_page(st.out, speeds)
-    body = text.split('\n', 1)[1] if text.startswith('## ') else text
-    return 'Validation: Sharp (1971) standard machine', body
-
-
-def robustness_page(st):
-    """Report page: the small robustness study (Sobol samples of the ranged parameters).
-
-    Minutes of work, so the quick study (tests) leaves it out.
-    """
-    if st.quick:
-        return ('Robustness of the conclusions',
-                'Left out of the quick study; `make study` runs it (64 samples).\n')
-    # deferred: Dask and SALib take about a second to import, and only this page needs them
-    from mp3_analysis.robustness import small as small_robustness
-    return small_robustness.study_page(st)
-
-
-EXTRA_PAGES = [sharp1971_page, robustness_page]
 
 
 def _steering_torque_parts(st, variant):
@@ -103,8 +76,11 @@ def _full_figures(st):
     figures.mode_shapes(st, 20.0, 'full')
 
 
-def run_study(out_dir='results', quick=False, full=True, log=None):
-    """Run the whole study into ``out_dir``; return the list of checks (claims rows)."""
+def run_study(out_dir='results', quick=False, full=True, log=None, pages=()):
+    """Run the whole study into ``out_dir``; return the list of checks (claims rows).
+
+    ``pages``: extra report pages, callables ``page(study) -> (title, markdown)``.
+    """
     import matplotlib
     matplotlib.use('Agg')
     t0 = time.perf_counter()
@@ -113,17 +89,8 @@ def run_study(out_dir='results', quick=False, full=True, log=None):
     if full:
         _full_figures(st)
     rows = claims.conclusions(st, 'simplified')
-    pages = [page(st) for page in EXTRA_PAGES]
-    report.write(st, rows, time.perf_counter() - t0, pages)
+    texts = [page(st) for page in pages]
+    report.write(st, rows, time.perf_counter() - t0, texts)
     st.log(f'study written to {out_dir}/ in {time.perf_counter() - t0:.0f} s '
            f'({len(st.figures)} figures)')
     return rows
-
-
-def register(sub):
-    """Add the `study` sub-command."""
-    p = sub.add_parser('study', help="the paper's whole study: figures, CSV, report, MCAP")
-    p.add_argument('--out', default='results', help='output folder (default results/)')
-    p.add_argument('--quick', action='store_true', help='coarse speed grids (for tests)')
-    p.add_argument('--no-full', action='store_true', help='skip the full 14-DOF figures')
-    p.set_defaults(func=lambda a: (run_study(a.out, a.quick, not a.no_full), 0)[1])

@@ -10,7 +10,7 @@ import re
 
 from markdown_it import MarkdownIt
 
-from mp3_analysis.mcap_log import McapLogger
+from mp3_analysis.recording.mcap_log import McapLogger
 from mp3_analysis.study.sweeps import VEHICLES
 
 CLAIM_COLUMNS = (('id', 'check'), ('claim', 'the paper says'), ('quantity', 'quantity'),

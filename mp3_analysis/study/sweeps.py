@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from mp3_analysis.driver_method import compare_with_trim
-from mp3_analysis.stability import EigenSweep
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.codegen import compiler
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle

@@ -13,11 +13,11 @@ import sys
 
 from mp3_sim.errors import InputError
 from mp3_sim.steering_torque import PARTS, decomposition_rows
-from mp3_analysis.cli_common import (add_vehicle_args, load_model, parse_radius, parse_speeds,
+from mp3_analysis.cli.common import (add_vehicle_args, load_model, parse_radius, parse_speeds,
                                      progress_printer, write_rows)
 from mp3_analysis.driver_method import quasi_steady_sweep
 from mp3_sim.modes import MAIN as MAIN_MODES
-from mp3_analysis.stability import EigenSweep
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.trim import sweep as trim_sweep
 
 EIGEN_FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'mode', 'branch', 're', 'im',
@@ -37,8 +37,8 @@ def register(sub):
                    help='also print the speeds the branch tracker inserted between grid '
                         'speeds (column on_grid)')
     p.set_defaults(func=run_eigen)
-    p = sub.add_parser('events', help='branch merges, splits, near-crossings; mode exchanges '
-                                      'of the mode branches against speed')
+    p = sub.add_parser('events', help='branch merges, splits and near-crossings, and where '
+                                      'capsize, weave or wobble changes branch')
     add_vehicle_args(p)
     p.set_defaults(func=run_events)
     p = sub.add_parser('critical', help='speeds where capsize, weave or wobble change stability')

@@ -3,7 +3,7 @@
 """Which branch carries each mode at each speed of a sweep, and where a mode changes branch.
 
 Two identities per root (docs/numerics.md, "Mode names"): the *branch* is eigenvalue
-continuity (mp3_analysis.branches), the *mode* is what the root is at that speed
+continuity (mp3_analysis.modes.branches), the *mode* is what the root is at that speed
 (mp3_sim.modes.classify, a function of the operating point alone). Where the two part - a
 veering, where two roots approach and swap eigenvectors, or a coalescence - the mode moves to
 another branch; this module records that as an event:

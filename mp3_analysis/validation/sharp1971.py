@@ -267,9 +267,13 @@ def write_page(out_dir, speeds=None):
     return text
 
 
-def register(sub):
-    """Add the `validate-sharp1971` parser."""
-    p = sub.add_parser('validate-sharp1971',
-                       help='Sharp 1971 standard machine against its published eigenvalues')
-    p.add_argument('--out', default='results/validation', help='output folder')
-    p.set_defaults(func=lambda args: print(write_page(args.out)) or 0)
+def study_page(st):
+    """Report page of the study: the tyred two-wheeler proven on Sharp (1971) Tables 1-3.
+
+    Writes its figures and CSV files beside the study's (``st.out``); returns
+    ``(title, markdown)``. The quick study uses a coarser speed grid.
+    """
+    speeds = None if not st.quick else [1.0 + 2.0 * i for i in range(25)]
+    text = write_page(st.out, speeds)
+    body = text.split('\n', 1)[1] if text.startswith('## ') else text
+    return 'Validation: Sharp (1971) standard machine', body

@@ -12,7 +12,7 @@ is one row whose value is the list (JSON text in CSV).
 
 import json
 
-from mp3_analysis.cli_common import write_rows
+from mp3_analysis.cli.common import write_rows
 from mp3_sim.vehicle_params import load_vehicle
 from mp3_sim.vehicle_params.ranges import vehicle_parameters
 

@@ -9,7 +9,7 @@ width; the same text the simulator publishes on ``/robot_description``.
 
 import sys
 
-from mp3_analysis.cli_common import load_model
+from mp3_analysis.cli.common import load_model
 from mp3_sim.errors import InputError
 from mp3_sim.urdf import vehicle_urdf
 

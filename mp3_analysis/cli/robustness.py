@@ -11,7 +11,7 @@ import signal
 import sys
 import threading
 
-from mp3_analysis.cli_common import parse_speeds
+from mp3_analysis.cli.common import parse_speeds
 from mp3_analysis.robustness.space import METHODS
 from mp3_sim.errors import InputError
 

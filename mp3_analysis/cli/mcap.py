@@ -4,7 +4,7 @@
 
 import sys
 
-from mp3_analysis.mcap_recover import recover
+from mp3_analysis.recording.recover import recover
 
 
 def _recover(args):

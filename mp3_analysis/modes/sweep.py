@@ -3,9 +3,9 @@
 """Eigenvalues against speed: trim, exact linearization, branches by continuation, names.
 
 This is the paper's method (linearize at steady states, eigenvalues of the state matrix) done
-with the direct trim solver. Every root is followed in speed (mp3_analysis.branches, with
+with the direct trim solver. Every root is followed in speed (mp3_analysis.modes.branches, with
 extra internal speeds where the match needs them), every root is named for what it is at its
-speed (mp3_sim.modes, a function of the operating point alone; mp3_analysis.mode_tracks says
+speed (mp3_sim.modes, a function of the operating point alone; mp3_analysis.modes.tracks says
 where a mode changes branch) and critical speeds are root-found on the real part of the root
 that is the mode. Results are
 plain rows, so the CLI, the study and the ROS analysis node share them.
@@ -18,8 +18,8 @@ import sys
 import numpy as np
 from scipy.optimize import brentq
 
-from mp3_analysis import branches as br
-from mp3_analysis.mode_tracks import MODE_EVENTS, ModeTracks
+from mp3_analysis.modes import branches as br
+from mp3_analysis.modes.tracks import MODE_EVENTS, ModeTracks
 from mp3_sim import modes as modal
 from mp3_sim.errors import InputError
 from mp3_sim.trim import newton, newton_from, sweep as trim_sweep
@@ -68,8 +68,8 @@ class EigenSweep:
     """Trims and modes at a list of speeds: branches tracked, every root named where it is.
 
     Attributes: ``speeds`` (sorted, unique, m/s), ``trims`` (TrimResult per speed),
-    ``branches`` (mp3_analysis.branches.Branches: eigenvalue continuity), ``tracks``
-    (mp3_analysis.mode_tracks.ModeTracks: the mode of every branch at every snapshot, a
+    ``branches`` (mp3_analysis.modes.branches.Branches: eigenvalue continuity), ``tracks``
+    (mp3_analysis.modes.tracks.ModeTracks: the mode of every branch at every snapshot, a
     function of the operating point alone), ``labels`` (nb, ngrid) the grid part of it,
     ``events`` (merge, split, near_crossing, exchange, appear, vanish; sorted by speed),
     ``per_speed`` (per speed, [(lambda, name, vector)] of all roots).

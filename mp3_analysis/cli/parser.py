@@ -11,14 +11,12 @@ one line on stderr and exit code 2.
 import argparse
 import sys
 
-from mp3_analysis import (eigen_cli, mcap_cli, params_cli, simulate_cli, study, tyre_cli,
-                          urdf_cli, validation_sharp1971)
-from mp3_analysis.robustness import cli as robustness_cli
+from mp3_analysis.cli import (eigen, mcap, params, robustness, simulate, study, tyre, urdf,
+                              validate)
 from mp3_sim.errors import InputError
 
 # Modules providing sub-commands, in the order of `--help`.
-SUBCOMMAND_MODULES = [eigen_cli, simulate_cli, study, mcap_cli, tyre_cli, validation_sharp1971,
-                      params_cli, urdf_cli, robustness_cli]
+SUBCOMMAND_MODULES = [eigen, simulate, study, mcap, tyre, validate, params, urdf, robustness]
 
 
 class _Parser(argparse.ArgumentParser):

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 """The 3D channels of a recorded run, so that Foxglove (or RViz via ``ros2 bag play``) replays it.
 
-:class:`VisualRecorder` writes, into a :class:`mp3_analysis.mcap_log.McapLogger`, ROS 2
+:class:`VisualRecorder` writes, into a :class:`mp3_analysis.recording.mcap_log.McapLogger`, ROS 2
 messages only (CDR, standard types Foxglove draws):
 
 - ``/robot_description`` (std_msgs/String, once, transient-local QoS): the URDF

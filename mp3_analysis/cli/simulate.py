@@ -7,7 +7,7 @@ manoeuvre file, config/manoeuvres/) is added to the trim's inputs. Output: CSV (
 ``--out FILE.csv``) or an MCAP file (``--out FILE.mcap``: /mp3/joint_states, /mp3/odom,
 /mp3/steering_torque, /mp3/drive_force, a JSON status on /mp3/simulation/status, and the 3D
 channels /robot_description, /tf, /tf_static, /mp3/scene of
-:class:`mp3_analysis.mcap_visual.VisualRecorder`).
+:class:`mp3_analysis.recording.visual.VisualRecorder`).
 """
 
 import csv
@@ -16,9 +16,9 @@ import sys
 
 import numpy as np
 
-from mp3_analysis.cli_common import load_model
-from mp3_analysis.mcap_log import McapLogger
-from mp3_analysis.mcap_visual import stamp as _stamp, VisualRecorder
+from mp3_analysis.cli.common import load_model
+from mp3_analysis.recording.mcap_log import McapLogger
+from mp3_analysis.recording.visual import stamp as _stamp, VisualRecorder
 from mp3_driver.manoeuvre import load
 from mp3_sim.errors import InputError
 from mp3_sim.simulate import simulate

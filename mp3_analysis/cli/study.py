@@ -1,0 +1,41 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Sub-command `study`: the paper's whole study, with the validation and robustness pages.
+
+The pages that need packages above the study (validation, robustness) are assembled here, so
+``mp3_analysis.study`` imports none of them (docs/architecture.md: no package cycles).
+"""
+
+from mp3_analysis.study import run_study
+from mp3_analysis.validation import sharp1971
+
+
+def robustness_page(st):
+    """Report page: the small robustness study (Sobol samples of the ranged parameters).
+
+    Minutes of work, so the quick study (tests) leaves it out.
+    """
+    if st.quick:
+        return ('Robustness of the conclusions',
+                'Left out of the quick study; `make study` runs it (64 samples).\n')
+    # imported here: Dask and SALib cost about a second at start-up of every sub-command
+    from mp3_analysis.robustness import small as small_robustness
+    return small_robustness.study_page(st)
+
+
+PAGES = (sharp1971.study_page, robustness_page)
+
+
+def register(sub):
+    """Add the `study` sub-command."""
+    p = sub.add_parser('study', help="the paper's whole study: figures, CSV, report, MCAP")
+    p.add_argument('--out', default='results', help='output folder (default results/)')
+    p.add_argument('--quick', action='store_true', help='coarse speed grids (for tests)')
+    p.add_argument('--no-full', action='store_true', help='skip the full 14-DOF figures')
+    p.set_defaults(func=run)
+
+
+def run(args):
+    """Run the study with every extra page; exit code 0."""
+    run_study(args.out, args.quick, not args.no_full, pages=PAGES)
+    return 0

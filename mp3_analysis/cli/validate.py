@@ -1,0 +1,19 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Sub-command `validate-sharp1971`: Sharp's 1971 standard machine against Tables 1-3."""
+
+from mp3_analysis.validation.sharp1971 import write_page
+
+
+def register(sub):
+    """Add the `validate-sharp1971` parser."""
+    p = sub.add_parser('validate-sharp1971',
+                       help='Sharp 1971 standard machine against its published eigenvalues')
+    p.add_argument('--out', default='results/validation', help='output folder')
+    p.set_defaults(func=run)
+
+
+def run(args):
+    """Write the validation page and print it; exit code 0."""
+    print(write_page(args.out))
+    return 0
