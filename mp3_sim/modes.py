@@ -198,6 +198,21 @@ def other_name(mb, lam, shares):
     return OTHER_NAMES.get(g, g)
 
 
+def _other_names(mb, lam, shares):
+    """:func:`other_name` of every root at once (a list of n str)."""
+    top = np.argmax(shares, axis=0)
+    out = []
+    for i, g in enumerate(top):
+        group = mb.groups[g]
+        if abs(lam[i]) > CONSTRAINT_LIMIT:
+            out.append('constraint')
+        elif group == 'steer':
+            out.append('castering' if lam[i].imag == 0 else 'steer')
+        else:
+            out.append(OTHER_NAMES.get(group, group))
+    return out
+
+
 def eigen(a):
     """All eigenvalues and eigenvectors of A, sorted by |lambda| (conjugates kept)."""
     lam, vec = np.linalg.eig(a)
@@ -234,10 +249,13 @@ class Candidates:
     (O < 0.5) or of the stiff constraints score 0.
     """
 
-    def __init__(self, mb, lam, vec):
-        """Score every root (lam (n,) complex, vec (n, n) its eigenvectors as columns)."""
+    def __init__(self, mb, lam, vec, partner=None):
+        """Score every root (lam (n,) complex, vec (n, n) its eigenvectors as columns).
+
+        ``partner`` (n,): each root's conjugate (-1 for a real root), when already known.
+        """
         self.lam = np.asarray(lam, complex)
-        self.partner = conjugates(self.lam)
+        self.partner = conjugates(self.lam) if partner is None else np.asarray(partner)
         self.shares = mb.content(self.lam, np.asarray(vec, complex))
         mag = np.abs(self.lam)
         m = mag / mb.omega0
@@ -297,40 +315,39 @@ def assign_main(cand):
     so every combination is tried; ties go to the order of the candidates (by score).
     """
     opts = cand.options()
-    lists = [opts[k] + [(0.0, ())] for k in MAIN]
+    lists = [[(score, frozenset(roots), roots) for score, roots in opts[k]]
+             + [(0.0, frozenset(), ())] for k in MAIN]
+    freq = np.abs(cand.lam.imag)
     best, choice = -1.0, None
-    for c in lists[0]:
-        for w in lists[1]:
-            if set(c[1]) & set(w[1]):
+    for c_score, c_set, c_roots in lists[0]:
+        for w_score, w_set, w_roots in lists[1]:
+            if c_set & w_set:
                 continue
-            for b in lists[2]:
-                if set(b[1]) & (set(c[1]) | set(w[1])):
+            used = c_set | w_set
+            for b_score, b_set, b_roots in lists[2]:
+                if b_set & used or (w_roots and b_roots and
+                                    freq[w_roots[0]] >= freq[b_roots[0]]):
                     continue
-                if w[1] and b[1] and abs(cand.lam[w[1][0]].imag) >= abs(cand.lam[b[1][0]].imag):
-                    continue
-                total = c[0] + w[0] + b[0]
+                total = c_score + w_score + b_score
                 if total > best + 1e-12:
-                    best, choice = total, (c[1], w[1], b[1])
+                    best, choice = total, (c_roots, w_roots, b_roots)
     return {k: roots for k, roots in zip(MAIN, choice) if roots}
 
 
-def classify(mb, lam, vec):
+def classify(mb, lam, vec, partner=None):
     """Mode name of every root of one operating point (a list of n str; conjugates alike).
 
     ``mb`` is the model's :class:`ModeBasis`; ``lam`` (n,) and ``vec`` (n, n) the
     eigen-decomposition of the state matrix there. Capsize, weave and wobble are each given
     to at most one root (a pair counts once; a split weave's second root is ``weave_pair``)
     by the joint choice of :func:`assign_main`; every other root is named by its content
-    (:func:`other_name`).
+    (:func:`other_name`). ``partner`` (n,), each root's conjugate, saves finding it again.
     """
-    cand = Candidates(mb, lam, vec)
-    names = [None] * cand.lam.size
+    cand = Candidates(mb, lam, vec, partner)
+    names = _other_names(mb, cand.lam, cand.shares)
     for mode, roots in assign_main(cand).items():
         for k, r in enumerate(roots):
             names[r] = mode if k == 0 else f'{mode}_pair'
-    for i, name in enumerate(names):
-        if name is None:
-            names[i] = other_name(mb, cand.lam[i], cand.shares[:, i])
     for i, j in enumerate(cand.partner):       # a conjugate carries its upper member's name
         if j >= 0 and cand.lam[i].imag < 0:
             names[i] = names[j]

@@ -88,7 +88,6 @@ class EigenSweep:
                                  refine=refine)
         self.tracks = ModeTracks(self.branches, self.basis)
         self.labels = self.branches.grid(self.tracks.label)
-        self.events = self._events()
 
     def _stop_where_no_steady_state(self):
         """Keep the speeds up to the first one without a finite linearization (warn once).
@@ -191,8 +190,13 @@ class EigenSweep:
         z = self.branches.grid(self.branches.lam)[np.maximum(c, 0), np.arange(c.size)]
         return np.where(c >= 0, np.where(z.imag < 0, np.conj(z), z), np.nan)
 
-    def _events(self):
-        """Tracker and mode events as rows (docs/contracts.md), sorted by speed."""
+    @functools.cached_property
+    def events(self):
+        """Tracker and mode events as rows (docs/contracts.md), sorted by speed.
+
+        Built when first read: a mode event's speed is bisected on the pointwise names,
+        which costs a few trims that `eigen` and `critical` do not need.
+        """
         b = self.branches
         out = []
         for ev in b.events:
@@ -217,7 +221,7 @@ class EigenSweep:
         """Return the short list: exchange, appear and vanish of capsize, weave and wobble."""
         return [e for e in self.events if e['kind'] in MODE_EVENTS]
 
-    def _event_speed(self, ev, halvings=8):
+    def _event_speed(self, ev, halvings=6):
         """Speed of a mode event, bisected on the pointwise names between two snapshots."""
         b = self.branches
         k, mode = ev['k'], ev['mode']
@@ -239,7 +243,7 @@ class EigenSweep:
 
     def _root_of(self, mode, snap):
         """Index of the root of ``snap`` that is ``mode`` (upper member), or None."""
-        names = modal.classify(self.basis, snap.lam, snap.vec)
+        names = modal.classify(self.basis, snap.lam, snap.vec, snap.partner)
         hits = [r for r, n in enumerate(names) if n == mode and snap.lam[r].imag >= 0]
         return hits[0] if hits else None
 

@@ -37,7 +37,7 @@ class ModeTracks:
         nb, nk = b.count, len(b.snapshots)
         self.label = np.empty((nb, nk), object)
         for k, s in enumerate(b.snapshots):
-            names = np.array(classify(basis, s.lam, s.vec), object)
+            names = np.array(classify(basis, s.lam, s.vec, s.partner), object)
             self.label[:, k] = names[b.root[:, k]]
         stands = (b.lam.imag >= 0)                    # upper member of a pair, or a real root
         self.carrier = {}
