@@ -26,7 +26,7 @@ def run(args):
         report(f'mp3 full: build + compile f/lin/outputs ({label})',
                time.perf_counter() - t0)
         trim = straight(model, 20.0)
-        x, z, u = trim.x, trim.z, trim.u
+        x, z, u = trim.x, trim.z, model.full_input(trim.u)
         med, spread, _ = measure(lambda: fun['f'](x, z, u, model.p, 1.0), repeat=args.repeat)
         report(f'mp3 full: f(x, u) per call ({label})', med, spread)
         med, spread, _ = measure(lambda: fun['lin'](x, z, u, model.p, 1.0), repeat=args.repeat)

@@ -12,7 +12,7 @@ import numpy as np
 from tqdm import tqdm
 
 from mp3_sim.errors import InputError
-from mp3_sim.model import Model
+from mp3_sim.model import Model, VARIANTS
 from mp3_sim.vehicle_params import load_vehicle
 
 
@@ -55,8 +55,7 @@ def parse_radius(text):
 def add_vehicle_args(p, speeds_default='1:50:1', radius=True):
     """Add VEHICLE, --model, --speeds, --radius, --set and --format."""
     p.add_argument('vehicle', help='shipped vehicle name (mp3, scooter_2w, ...) or a YAML path')
-    p.add_argument('--model', default='simplified', choices=('full', 'simplified'),
-                   help='model variant (default simplified, as the paper)')
+    add_model_arg(p, 'simplified')
     p.add_argument('--speeds', default=speeds_default, help="'a:b:step' or comma list, m/s")
     if radius:
         p.add_argument('--radius', default=None,
@@ -64,6 +63,15 @@ def add_vehicle_args(p, speeds_default='1:50:1', radius=True):
     p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                    help='override a vehicle parameter, e.g. steering_damping=2x')
     p.add_argument('--format', default='csv', choices=('csv', 'json'))
+
+
+def add_model_arg(p, default):
+    """Add --model (the variants of :data:`mp3_sim.model.VARIANTS`) with ``default``."""
+    p.add_argument('--model', default=default, choices=VARIANTS,
+                   help=f'model variant (default {default}): full = the paper\'s 14-DOF model '
+                        '(rigid frame, rider fixed), simplified = locked suspensions and '
+                        'rigid tyres, compliant = full plus the compliance joints the vehicle '
+                        'file declares')
 
 
 def load_model(args):

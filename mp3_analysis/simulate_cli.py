@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from mp3_analysis.cli_common import load_model
+from mp3_analysis.cli_common import add_model_arg, load_model
 from mp3_analysis.mcap_log import McapLogger
 from mp3_analysis.mcap_visual import stamp as _stamp, VisualRecorder
 from mp3_driver.manoeuvre import load
@@ -32,7 +32,7 @@ def register(sub):
     """Add the `simulate` parser."""
     p = sub.add_parser('simulate', help='time simulation under rider input (CSV or MCAP)')
     p.add_argument('vehicle', help='shipped vehicle name or a YAML path')
-    p.add_argument('--model', default='full', choices=('full', 'simplified'))
+    add_model_arg(p, 'full')
     p.add_argument('--duration', type=float, required=True, help='s')
     p.add_argument('--speed', type=float, default=10.0, help='initial speed, m/s (default 10)')
     p.add_argument('--input', default=None, help='manoeuvre file (YAML or CSV), added to trim')

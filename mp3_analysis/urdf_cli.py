@@ -9,7 +9,7 @@ width; the same text the simulator publishes on ``/robot_description``.
 
 import sys
 
-from mp3_analysis.cli_common import load_model
+from mp3_analysis.cli_common import add_model_arg, load_model
 from mp3_sim.errors import InputError
 from mp3_sim.urdf import vehicle_urdf
 
@@ -18,7 +18,7 @@ def register(sub):
     """Add the `urdf` parser."""
     p = sub.add_parser('urdf', help='URDF of a vehicle (links, inertias, wheel sizes)')
     p.add_argument('vehicle', help='shipped vehicle name or a YAML path')
-    p.add_argument('--model', default='full', choices=('full', 'simplified'))
+    add_model_arg(p, 'full')
     p.add_argument('--out', default=None, help='FILE.urdf (default: stdout)')
     p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
     p.set_defaults(func=run)

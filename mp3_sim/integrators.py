@@ -10,8 +10,12 @@ contact loads, carried to warm-start their Newton solve):
   compiled to C for batch runs and the simulator node, or on the virtual machine. At every
   stage the contact loads take two Newton steps from the carried value (quadratic
   convergence from a warm start; the residual is reported per step).
-* an adaptive implicit integrator (scipy Radau with the exact Jacobian) for stiff cases: the
-  Whipple bicycle's non-slip dampers (eigenvalues ~ -1e7 1/s) or near-rigid tyres.
+* an adaptive implicit integrator (:class:`Radau`: scipy Radau with the exact Jacobian)
+  for stiff cases: the Whipple bicycle's non-slip dampers (eigenvalues ~ -1e7 1/s) or
+  near-rigid tyres; sampled every dt.
+
+Both have ``run_chunk(state, inputs per step, dt, diss) -> (states, residuals)``: the run loop
+(:class:`mp3_sim.stepper.Stepper`) applies the same stop rules to either.
 
 RK4 at 1 ms is stable for |lambda dt| < 2.8: realistic tyres (radial modes ~ 100 rad/s,
 relaxation ~ V/sigma) are well inside at road speeds (docs/numerics.md).
@@ -154,56 +158,108 @@ class RK4:
         return np.array(out).ravel(), float(res)
 
 
-def radau(model, augmented0, t_span, inputs, diss=1.0, rtol=1e-8, atol=1e-10, t_eval=None,
-          events=None):
-    """Adaptive implicit integration (scipy Radau, exact Jacobian) of the augmented state.
+class Radau:
+    """Adaptive implicit integration (scipy Radau, exact Jacobian), sampled every ``dt``.
 
-    ``inputs(t) -> (steering torque, drive force)``. The rigid contact loads are solved at
-    every evaluation (Newton), so the integrated state is the ODE's; z entries are refreshed.
+    The same interface as :class:`RK4` (:meth:`run_chunk`), so that
+    :class:`mp3_sim.stepper.Stepper` applies one set of stop rules to both. Within a chunk the
+    inputs are interpolated linearly between the samples of the steps (RK4 holds each over its
+    step): an input held piecewise constant would cut the adaptive steps at every sample
+    (1500 steps instead of 4 for 0.1 s of a sine steering torque); a chunk restarts the
+    integration, so a jump between chunks costs nothing. The rigid contact loads are solved at
+    every evaluation (Newton), so the integrated state is the ODE's and each sample's z and
+    residual are those of a converged solve. A failed integration fills the rest of the chunk
+    with NaN and says why in :attr:`note`.
+
+    Parameters
+    ----------
+    model : mp3_sim.model.Model
+    chunk : int
+        Samples (steps of ``dt``) per :meth:`run_chunk`.
+    rtol, atol : float
+        Tolerances of scipy's step control.
     """
-    lay = Layout(model)
-    iu, iv, ir = (model.index(n) for n in ('u', 'v', 'r'))
-    ispin = [model.index(n) for n in lay.spin_rates]
-    zcache = {'z': np.asarray(lay.split(augmented0)[2], float)}
 
-    def rhs(t, y):
-        x = y[:model.nx]
-        psi = y[model.nx + 2]
-        u = np.asarray(inputs(t), float)
-        z = model.solve_z(x, zcache['z'], u, diss) if model.nz else np.zeros(0)
-        zcache['z'] = z
-        xd = model.f(x, z, u, diss)
-        c, s = np.cos(psi), np.sin(psi)
-        pd = [x[iu] * c - x[iv] * s, x[iu] * s + x[iv] * c, x[ir]] + [x[i] for i in ispin]
-        return np.concatenate([xd, pd])
+    def __init__(self, model, chunk=100, rtol=1e-8, atol=1e-10):
+        """Keep the model and the tolerances (nothing to build: the model's Jacobian is used)."""
+        self.model = model
+        self.layout = Layout(model)
+        self.chunk = int(chunk)
+        self.rtol, self.atol = rtol, atol
+        self.note = ''
+        lay = self.layout
+        self._iu, self._iv, self._ir = (model.index(n) for n in ('u', 'v', 'r'))
+        self._ispin = [model.index(n) for n in lay.spin_rates]
 
-    def jac(t, y):
-        x = y[:model.nx]
-        u = np.asarray(inputs(t), float)
-        a, _ = model.linearize(x, model.solve_z(x, zcache['z'], u, diss) if model.nz else None,
-                               u, diss)
-        n = y.size
-        j = np.zeros((n, n))
-        j[:model.nx, :model.nx] = a
-        psi = y[model.nx + 2]
+    def run_chunk(self, augmented, u_steps, dt, diss=1.0):
+        """Advance ``chunk`` steps of ``dt``; return (states (size x chunk), residuals (chunk,)).
+
+        ``u_steps`` (chunk, nu): the input at the start of each step (N m, N, N m).
+        """
+        model, lay = self.model, self.layout
+        u = np.asarray(u_steps, float).reshape(self.chunk, -1)
+        u = np.vstack([model.full_input(row) for row in u])
+        pose0, x0, z0 = lay.split(np.asarray(augmented, float))
+        self._z = np.asarray(z0, float)
+        held = _Interpolated(u, dt)
+        t_eval = dt * np.arange(1, self.chunk + 1)
+        sol = solve_ivp(lambda t, y: self._rhs(y, held(t), diss), (0.0, t_eval[-1]),
+                        np.concatenate([x0, pose0]), method='Radau',
+                        jac=lambda t, y: self._jac(y, held(t), diss), rtol=self.rtol,
+                        atol=self.atol, t_eval=t_eval)
+        self.note = '' if sol.status == 0 else f'Radau: {sol.message}'
+        out = np.full((lay.size, self.chunk), np.nan)
+        residuals = np.full(self.chunk, np.inf)
+        for k in range(sol.y.shape[1]):
+            x, pose = sol.y[:model.nx, k], sol.y[model.nx:, k]
+            z = self._loads(x, u[k], diss)
+            out[:, k] = lay.pack(pose, x, z)
+            residuals[k] = (np.max(np.abs(model.g(x, z, u[k], diss))) if model.nz else 0.0)
+        return out, residuals
+
+    def _loads(self, x, u, diss):
+        """Contact loads at ``x`` (Newton from the last solve), or an empty vector."""
+        if not self.model.nz:
+            return np.zeros(0)
+        self._z = self.model.solve_z(x, self._z, u, diss)
+        return self._z
+
+    def _rhs(self, y, u, diss):
+        """d/dt of y = [x, pose]: the model's x' and the pose rates (ground-frame x, y)."""
+        model = self.model
+        x, psi = y[:model.nx], y[model.nx + 2]
+        xd = model.f(x, self._loads(x, u, diss), u, diss)
         c, s = np.cos(psi), np.sin(psi)
-        r0 = model.nx
-        j[r0, iu], j[r0, iv], j[r0, model.nx + 2] = c, -s, -x[iu] * s - x[iv] * c
-        j[r0 + 1, iu], j[r0 + 1, iv], j[r0 + 1, model.nx + 2] = s, c, x[iu] * c - x[iv] * s
-        j[r0 + 2, ir] = 1.0
-        for k, i in enumerate(ispin):
-            j[r0 + 3 + k, i] = 1.0
+        iu, iv = self._iu, self._iv
+        pd = [x[iu] * c - x[iv] * s, x[iu] * s + x[iv] * c, x[self._ir]]
+        return np.concatenate([xd, pd, x[self._ispin]])
+
+    def _jac(self, y, u, diss):
+        """Exact Jacobian of :meth:`_rhs` (the model's A with the loads eliminated)."""
+        model, n0 = self.model, self.model.nx
+        x, psi = y[:n0], y[n0 + 2]
+        j = np.zeros((y.size, y.size))
+        j[:n0, :n0] = model.linearize(x, self._loads(x, u, diss), u, diss)[0]
+        c, s = np.cos(psi), np.sin(psi)
+        iu, iv = self._iu, self._iv
+        j[n0, iu], j[n0, iv], j[n0, n0 + 2] = c, -s, -x[iu] * s - x[iv] * c
+        j[n0 + 1, iu], j[n0 + 1, iv], j[n0 + 1, n0 + 2] = s, c, x[iu] * c - x[iv] * s
+        j[n0 + 2, self._ir] = 1.0
+        for k, i in enumerate(self._ispin):
+            j[n0 + 3 + k, i] = 1.0
         return j
 
-    pose0, x0, _z0 = lay.split(np.asarray(augmented0, float))
-    y0 = np.concatenate([x0, pose0])
-    sol = solve_ivp(rhs, t_span, y0, method='Radau', jac=jac, rtol=rtol, atol=atol,
-                    t_eval=t_eval, events=events)
-    states = []
-    for k in range(sol.y.shape[1]):
-        y = sol.y[:, k]
-        x = y[:model.nx]
-        u = np.asarray(inputs(sol.t[k]), float)
-        z = model.solve_z(x, zcache['z'], u, diss) if model.nz else np.zeros(0)
-        states.append(lay.pack(y[model.nx:], x, z))
-    return sol, np.array(states)
+
+class _Interpolated:
+    """u(t) of a chunk: linear between row k at k dt and row k + 1, the last row held."""
+
+    def __init__(self, u, dt):
+        self.u, self.dt = u, dt
+
+    def __call__(self, t):
+        s = min(max(t / self.dt, 0.0), len(self.u) - 1.0)
+        k = min(int(s), len(self.u) - 2) if len(self.u) > 1 else 0
+        if len(self.u) == 1:
+            return self.u[0]
+        w = s - k
+        return (1.0 - w) * self.u[k] + w * self.u[k + 1]

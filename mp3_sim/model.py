@@ -28,15 +28,21 @@ from mp3_sim.codegen import compile_functions, compiler
 from mp3_sim.errors import InputError
 from mp3_sim.spring import spring_energy
 from mp3_sim.tyre_adapter import load_vehicle_tyres
-from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, build_model
+from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, VARIANTS, build_model
+
+__all__ = ['BodyData', 'Model', 'VARIANTS']
 
 _DEFINITIONS = {}
 
 
 def _definition(vehicle, variant, tyres):
-    """Build (or reuse) the symbolic definition; equal structures share one object."""
+    """Build (or reuse) the symbolic definition; equal structures share one object.
+
+    The key holds the variant: a vehicle without compliance joints has the same equations in
+    ``full`` and ``compliant``, and each model still reports the variant it was asked for.
+    """
     definition = build_model(vehicle, variant, tyres)
-    key = hashlib.sha256(definition.f.serialize().encode()).hexdigest()
+    key = (definition.variant, hashlib.sha256(definition.f.serialize().encode()).hexdigest())
     return _DEFINITIONS.setdefault(key, definition)
 
 
@@ -267,7 +273,7 @@ class Model:
         for name, val in out.items():
             if name.startswith('stroke'):
                 e += self._spring_energy(name.split('.', 1)[1], float(val))
-        if self.variant == 'full':
+        if self.variant != 'simplified':    # compliant radial tyres
             for i, lab in enumerate(self.definition.tyre_labels):
                 which = 'rear' if lab == 'rear' else 'front'
                 k = float(self.tyres[which].radial_stiffness)

@@ -14,8 +14,8 @@ import math
 import numpy as np
 
 from mp3_sim.errors import InputError
-from mp3_sim.integrators import Layout, radau
-from mp3_sim.stepper import joint_values, Stepper
+from mp3_sim.integrators import Layout
+from mp3_sim.stepper import joint_values, METHODS, Stepper
 
 
 class SimResult:
@@ -28,9 +28,10 @@ class SimResult:
         self.t = np.asarray(t)
         self.states = np.asarray(states)
         self.inputs = np.asarray(inputs)
-        self.status = status          # 'completed' | 'capsized' | 'diverged'
+        self.status = status          # 'completed' | 'capsized' | 'diverged' | 'event'
         self.reason = reason
         self.t_stop = t_stop
+        self.t_events = []            # per event of simulate(events=...): times (s)
 
     @property
     def names(self):
@@ -78,40 +79,122 @@ def _input_function(inputs):
 
 
 def initial_state(model, speed, x0=None):
-    """Augmented initial state: straight running at ``speed`` unless ``x0`` (model state)."""
+    """Augmented initial state: straight running at ``speed`` unless ``x0`` (model state).
+
+    Parameters
+    ----------
+    model : mp3_sim.model.Model
+    speed : float
+        Forward speed (m/s) of the first guess :meth:`~mp3_sim.model.Model.straight_state`
+        (used when ``x0`` is None).
+    x0 : array_like, shape (model.nx,), optional
+        Model state (order ``model.state_names``).
+
+    Returns
+    -------
+    numpy.ndarray, shape (Layout(model).size,)
+        Pose and spin angles 0, the model state, its contact loads.
+    """
     lay = Layout(model)
     x = model.straight_state(speed) if x0 is None else np.asarray(x0, float)
+    if x.shape != (model.nx,):
+        raise InputError(f'x0: {x.size} values given, the {model.name} model state has '
+                         f'{model.nx} ({", ".join(model.state_names[:4])}, ...); give an '
+                         'augmented state as state0')
     z = model.solve_z(x) if model.nz else np.zeros(0)
     return lay.pack(np.zeros(lay.npose), x, z)
 
 
-def simulate(model, duration, speed=10.0, x0=None, inputs=None, dt=1e-3, method='rk4',
-             record_every=1, max_roll=1.2, max_steer=1.2, diss=1.0, compiled=False,
-             chunk=100):
-    """Integrate ``model`` for ``duration`` s.
+def _start_state(model, speed, x0, state0):
+    """Return the augmented start: from ``x0`` (model state) or ``state0``, not both."""
+    if state0 is None:
+        return initial_state(model, speed, x0)
+    if x0 is not None:
+        raise InputError('x0 and state0: give the model state or the augmented state, not both')
+    lay = Layout(model)
+    state = np.asarray(state0, float)
+    if state.shape != (lay.size,):
+        raise InputError(f'state0: {state.size} values given, the augmented state of '
+                         f'{model.name} has {lay.size} ({", ".join(lay.names()[:4])}, ...)')
+    return state
 
-    ``inputs``: None, a constant (steering torque N m, drive force N[, rider lean torque N m]
-    for a model with a lean joint), a function of t, or a
-    manoeuvre (anything with ``value(t)``). ``method``: 'rk4' (fixed step ``dt``, loop in
-    CasADi) or 'radau' (adaptive implicit, for stiff models; samples every ``dt``).
-    ``max_roll`` (rad): beyond it the run stops as capsized. ``max_steer`` (rad): beyond it
-    (past any steering lock, where the tyre and contact models no longer hold) the run stops
-    as diverged.
-    """
+
+def _check_options(duration, dt, method, record_every):
     if not (duration > 0 and math.isfinite(duration)):
         raise InputError(f'duration {duration!r}: a finite number of seconds > 0')
     if not (dt > 0 and math.isfinite(dt)):
         raise InputError(f'dt {dt!r}: a finite step > 0 s')
-    if method not in ('rk4', 'radau'):
-        raise InputError(f"method {method!r}: 'rk4' or 'radau'")
+    if method not in METHODS:
+        raise InputError(f'method {method!r}: one of {", ".join(map(repr, METHODS))}')
+    if int(record_every) != record_every or record_every < 1:
+        raise InputError(f'record_every {record_every!r}: an integer >= 1')
+
+
+def simulate(model, duration, *, speed=10.0, x0=None, state0=None, inputs=None, dt=1e-3,
+             method='rk4', record_every=1, max_roll=1.2, max_steer=1.2, diss=1.0,
+             compiled=False, chunk=100, events=()):
+    """Integrate ``model`` for ``duration`` s; return a :class:`SimResult`.
+
+    Every method runs through the one :class:`mp3_sim.stepper.Stepper`, so the options and
+    the stop rules (non-finite state, contact loads, ``max_steer``, ``max_roll``, ``events``)
+    and ``record_every`` mean the same for all of them.
+
+    Parameters
+    ----------
+    model : mp3_sim.model.Model
+    duration : float
+        Simulated time (s).
+    speed : float
+        Forward speed (m/s) of the upright first guess when neither ``x0`` nor ``state0``.
+    x0 : array_like, shape (model.nx,), optional
+        Initial model state (order ``model.state_names``); pose and spins start at 0.
+    state0 : array_like, shape (Layout(model).size,), optional
+        Initial augmented state (:class:`mp3_sim.integrators.Layout`); not with ``x0``.
+    inputs
+        None (0), a constant (steering torque N m, drive force N[, rider lean torque N m]),
+        a function of t (s), or a manoeuvre (anything with ``value(t)``); held over each step.
+    dt : float
+        Step (s): RK4's fixed step, Radau's sampling interval.
+    method : {'rk4', 'radau'}
+        RK4 (loop in CasADi) or Radau (adaptive implicit, exact Jacobian: stiff models).
+    record_every : int
+        Keep every n-th step (the step that stops a run is always kept).
+    max_roll, max_steer : float
+        |roll| beyond ``max_roll`` (rad) stops the run as capsized, |steer| beyond
+        ``max_steer`` (past any steering lock, where the tyre and contact models no longer
+        hold) as diverged.
+    diss : float
+        Dissipation switch: 1, or 0 for energy checks.
+    compiled : bool
+        RK4's loop in C (cached).
+    chunk : int
+        Steps per call of the integrator.
+    events : sequence of callables
+        ``event(t, state) -> float``, as :class:`mp3_sim.stepper.Stepper`; their times are in
+        ``SimResult.t_events``.
+
+    Returns
+    -------
+    SimResult
+
+    Examples
+    --------
+    >>> from mp3_sim.model import Model
+    >>> from mp3_sim.trim import straight
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+    >>> trim = straight(model, 10.0)
+    >>> res = simulate(model, 0.1, x0=trim.x, inputs=tuple(trim.u), record_every=10)
+    >>> res.status, len(res.t)
+    ('completed', 11)
+    """
+    _check_options(duration, dt, method, record_every)
     ufun = _input_function(inputs)
-    lay = Layout(model)
-    state = initial_state(model, speed, x0) if x0 is None or len(x0) != lay.size else \
-        np.asarray(x0, float)
+    state = _start_state(model, speed, x0, state0)
     nsteps = int(round(duration / dt))
-    if method == 'radau':
-        return _run_radau(model, lay, state, nsteps, dt, ufun, max_roll, diss)
-    stepper = Stepper(model, state, ufun(0.0), dt, chunk, compiled, max_roll, max_steer, diss)
+    stepper = Stepper(model, state, ufun(0.0), dt, chunk=chunk, compiled=compiled,
+                      max_roll=max_roll, max_steer=max_steer, diss=diss, method=method,
+                      events=events)
     times, states, ins = [0.0], [state], [stepper.u.copy()]
     while stepper.steps < nsteps and not stepper.stopped:
         first = stepper.steps
@@ -124,29 +207,8 @@ def simulate(model, duration, speed=10.0, x0=None, inputs=None, dt=1e-3, method=
                 times.append(step * dt)
                 states.append(state)
                 ins.append(model.full_input(per_step[k]))
-    if stepper.stopped:
-        return SimResult(model, lay, times, states, ins, stepper.status, stepper.reason,
-                         stepper.t)
-    return SimResult(model, lay, times, states, ins, 'completed', '', nsteps * dt)
-
-
-def _run_radau(model, lay, state, nsteps, dt, ufun, max_roll, diss):
-    t_eval = np.arange(nsteps + 1) * dt
-
-    def capsize(t, y):
-        return max_roll - abs(y[model.index('phi')])
-    capsize.terminal = True
-    sol, states = radau(model, state, (0.0, nsteps * dt), ufun, diss=diss, t_eval=t_eval,
-                        events=capsize)
-    ins = [ufun(t) for t in sol.t]
-    if sol.status == 1:
-        return SimResult(model, lay, sol.t, states, ins, 'capsized',
-                         f'|roll| reached {max_roll} rad at t = {sol.t_events[0][0]:.4f} s',
-                         float(sol.t_events[0][0]))
-    if sol.status != 0 or not np.all(np.isfinite(states)):
-        good = np.all(np.isfinite(states), axis=1) if states.size else np.zeros(0, bool)
-        k = int(np.argmin(good)) if not good.all() else len(good)
-        return SimResult(model, lay, sol.t[:k], states[:k], ins[:k], 'diverged',
-                         f'integration failed at t = {sol.t[-1]:.4f} s ({sol.message})',
-                         float(sol.t[k - 1]) if k else 0.0)
-    return SimResult(model, lay, sol.t, states, ins, 'completed', '', float(sol.t[-1]))
+    status, reason, t_stop = ((stepper.status, stepper.reason, stepper.t) if stepper.stopped
+                              else ('completed', '', nsteps * dt))
+    result = SimResult(model, stepper.layout, times, states, ins, status, reason, t_stop)
+    result.t_events = [np.array(t) for t in stepper.t_events]
+    return result

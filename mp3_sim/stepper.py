@@ -1,11 +1,14 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""The one run loop: a vehicle state advanced in chunks of RK4 steps, with the stop rules.
+"""The one run loop: a vehicle state advanced in chunks of steps, with the stop rules.
 
 :class:`Stepper` holds the augmented state (pose, spin angles, model state, contact loads; see
 :class:`mp3_sim.integrators.Layout`), the rider inputs, the simulated time and the status. Both
 :func:`mp3_sim.simulate.simulate` and the simulator node (``mp3_sim.ros.simulator_node``) drive
-it, so each stop rule, its message and the joint/pose outputs are written once, here.
+it, so each stop rule, its message and the joint/pose outputs are written once, here. The
+integration method is a plug (``method``: fixed-step RK4 or adaptive Radau, both sampled every
+``dt``, :mod:`mp3_sim.integrators`): the stop rules below apply to every method alike, the way
+scipy's ``solve_ivp`` applies its events to each of its methods.
 
 Stop rules, checked after every step in this order:
 
@@ -14,7 +17,9 @@ Stop rules, checked after every step in this order:
    ``diverged`` (step rejected);
 3. |steer| > ``max_steer`` (past the steering lock, where the tyre and contact models no longer
    hold) -> ``diverged`` (the step is kept);
-4. |roll| > ``max_roll`` -> ``capsized`` (the step is kept).
+4. |roll| > ``max_roll`` -> ``capsized`` (the step is kept);
+5. a terminal event (``events``) changes sign -> ``event`` (the step is kept); a non-terminal
+   one records its time in ``t_events`` and the run goes on.
 """
 
 import math
@@ -22,7 +27,7 @@ import math
 import numpy as np
 
 from mp3_sim.errors import InputError
-from mp3_sim.integrators import Layout, RK4
+from mp3_sim.integrators import Layout, Radau, RK4
 from mp3_sim.trim import straight
 
 MAX_TORQUE = 500.0    # N m, largest steering torque accepted by set_input
@@ -30,7 +35,9 @@ MAX_FORCE = 20000.0   # N, largest drive force accepted by set_input
 MAX_LEAN_TORQUE = 500.0   # N m, largest rider lean torque accepted by set_input
 INPUT_NAMES = ('steering_torque', 'drive_force', 'rider_lean_torque')
 INPUT_DECAY = 0.1     # s, time constant of a stale input's decay to zero
-STOPPED = ('capsized', 'diverged')
+STOPPED = ('capsized', 'diverged', 'event')
+#: Integration methods (:mod:`mp3_sim.integrators`), each sampled every dt.
+METHODS = {'rk4': RK4, 'radau': Radau}
 # The floating base: ground position, heading and rear-wheel-centre height. A ROS
 # joint_states leaves them out (they are the base pose: odom, /tf).
 FLOATING_BASE = ('x', 'y', 'psi', 'r2')
@@ -84,14 +91,21 @@ class Stepper:
     model : mp3_sim.model.Model
     state : array_like, shape (Layout(model).size,)
         Initial augmented state; :meth:`reset` comes back to it.
-    inputs : array_like, shape (2,)
-        Initial (steering torque N m, drive force N); :meth:`reset` comes back to them.
+    inputs : array_like, shape (2,) or (nu,)
+        Initial (steering torque N m, drive force N[, rider lean torque N m]); :meth:`reset`
+        comes back to them.
     dt : float
-        RK4 step (s).
+        Step (s): the RK4 step, or the sampling interval of Radau.
     chunk : int
         Steps per :meth:`advance` (one call of the CasADi loop).
     compiled : bool
-        RK4 loop in C (cached) instead of the CasADi virtual machine.
+        RK4 loop in C (cached) instead of the CasADi virtual machine (RK4 only).
+    method : {'rk4', 'radau'}
+        Integration method (:data:`METHODS`); the stop rules are the same for both.
+    events : sequence of callables, optional
+        ``event(t, state) -> float`` (t in s, the augmented state), as scipy's ``solve_ivp``
+        events: a sign change between two steps is an event (attribute ``direction`` > 0 /
+        < 0: only rising / falling ones); ``terminal`` (default True) stops the run.
     max_roll, max_steer : float
         Capsize and steer-lock limits (rad).
     diss : float
@@ -100,15 +114,22 @@ class Stepper:
         Largest |steering torque| (N m) and |drive force| (N) that :meth:`set_input` takes.
     """
 
-    def __init__(self, model, state, inputs, dt, chunk=100, compiled=False, max_roll=1.2,
-                 max_steer=1.2, diss=1.0, limits=(MAX_TORQUE, MAX_FORCE)):
+    def __init__(self, model, state, inputs, dt, *, chunk=100, compiled=False, max_roll=1.2,
+                 max_steer=1.2, diss=1.0, limits=(MAX_TORQUE, MAX_FORCE), method='rk4',
+                 events=()):
         """Build the integrator and start at ``state`` with ``inputs``."""
         self.model = model
         self.layout = Layout(model)
         self.dt = float(dt)
         self.diss = diss
         self.max_roll, self.max_steer = float(max_roll), float(max_steer)
-        self.integrator = RK4(model, chunk=int(chunk), compiled=compiled)
+        if method not in METHODS:
+            raise InputError(f'method {method!r}: one of {", ".join(map(repr, METHODS))}')
+        self.method = method
+        self.integrator = (RK4(model, chunk=int(chunk), compiled=compiled) if method == 'rk4'
+                           else METHODS[method](model, chunk=int(chunk)))
+        self.events = list(events)
+        self.t_events = [[] for _ in self.events]   # times (s) of each event's sign changes
         self.chunk = self.integrator.chunk
         self._initial = (np.array(state, float), model.full_input(inputs))
         self.limits = tuple(limits) + (MAX_LEAN_TORQUE,) * (model.nu - len(limits))
@@ -127,7 +148,8 @@ class Stepper:
         self.u = self._initial[1].copy()
         self.status, self.reason = 'running', ''
         self.input_time = [None] * self.model.nu   # sim time (s) each input was last taken
-        self.limit_passed = False    # True when the run stopped at a kept state (rules 3, 4)
+        self.limit_passed = False    # True when the run stopped at a kept state (rules 3-5)
+        self._event_values = [float(event(self.t, self.state)) for event in self.events]
 
     @property
     def t(self):
@@ -220,7 +242,8 @@ class Stepper:
             raise InputError('inputs: non-finite steering torque or drive force')
         out, residuals = self.integrator.run_chunk(self.state, per_step, self.dt, self.diss)
         count = self.chunk if steps is None else min(int(steps), self.chunk)
-        if self._all_pass(out[:, :count], residuals[:count]):    # the usual case, vectorized
+        if not self.events and self._all_pass(out[:, :count], residuals[:count]):
+            # the usual case, vectorized
             self.state, self.u = out[:, count - 1], per_step[count - 1].copy()
             self.steps += count
             return out[:, :count].T
@@ -232,6 +255,8 @@ class Stepper:
             self.state, self.u = out[:, k], per_step[k].copy()
             self.steps += 1
             status, reason = self._limit_passed(out[:, k])
+            if not status and self.events:
+                status, reason = self._event_passed(out[:, k])
             if status:
                 self.status, self.reason, self.limit_passed = status, reason, True
                 return out[:, :k + 1].T
@@ -248,7 +273,8 @@ class Stepper:
         """Reason the step to ``state`` is rejected (rules 1 and 2), or ''."""
         t = (self.steps + 1) * self.dt
         if not np.all(np.isfinite(state)):
-            return f'state became non-finite at t = {t:.4f} s'
+            note = getattr(self.integrator, 'note', '')
+            return f'state became non-finite at t = {t:.4f} s' + (f' ({note})' if note else '')
         if self.model.nz and not residual < self._load_tolerance:
             return f'contact loads stopped converging at t = {t:.4f} s (residual {residual:.3g} N)'
         return ''
@@ -261,6 +287,22 @@ class Stepper:
                                 f'steering lock) at t = {self.t:.4f} s')
         if roll > self.max_roll:
             return 'capsized', f'|roll| {roll:.3f} rad > {self.max_roll} rad at t = {self.t:.4f} s'
+        return '', ''
+
+    def _event_passed(self, state):
+        """Record the sign changes of the events at the kept ``state``; (status, reason)."""
+        values = [float(event(self.t, state)) for event in self.events]
+        previous, self._event_values = self._event_values, values
+        for i, event in enumerate(self.events):
+            a, b = previous[i], values[i]
+            direction = getattr(event, 'direction', 0)
+            if not (a * b < 0 or (b == 0 and a != 0)) or (direction * (b - a) < 0):
+                continue
+            t = self.t - self.dt * b / (b - a)        # linear between the two steps
+            self.t_events[i].append(t)
+            if getattr(event, 'terminal', True):
+                name = getattr(event, '__name__', f'event {i}')
+                return 'event', f'event {name} at t = {t:.4f} s'
         return '', ''
 
     # --- outputs --------------------------------------------------------------------------
@@ -283,8 +325,8 @@ class Stepper:
         return math.hypot(self.value('u'), self.value('v'))
 
 
-def straight_stepper(model, speed, dt, chunk, compiled=False, max_roll=1.2, max_steer=1.2,
-                     limits=(MAX_TORQUE, MAX_FORCE)):
+def straight_stepper(model, speed, dt, *, chunk=100, compiled=False, max_roll=1.2,
+                     max_steer=1.2, limits=(MAX_TORQUE, MAX_FORCE), method='rk4'):
     """Return a :class:`Stepper` started at the straight-running trim at ``speed`` (m/s).
 
     The trim (:func:`mp3_sim.trim.straight`) is kept as ``stepper.trim``. Raises
@@ -296,6 +338,7 @@ def straight_stepper(model, speed, dt, chunk, compiled=False, max_roll=1.2, max_
                          f'{trim.residual:.3g})', where="parameter 'initial_speed'")
     layout = Layout(model)
     stepper = Stepper(model, layout.pack(np.zeros(layout.npose), trim.x, trim.z), trim.u, dt,
-                      chunk, compiled, max_roll, max_steer, limits=limits)
+                      chunk=chunk, compiled=compiled, max_roll=max_roll, max_steer=max_steer,
+                      limits=limits, method=method)
     stepper.trim = trim
     return stepper

@@ -54,7 +54,7 @@ def _eigenvalues(model, speed):
 @pytest.mark.parametrize('name', ['sport_2004', 'mp3'])
 def test_stiff_joints_reproduce_the_rigid_model(name, tmp_path):
     rigid = Model(load_vehicle(_without_joints(name, tmp_path)), 'full', compiled=False)
-    stiff = Model(_stiff(name), 'full', compiled=False)
+    stiff = Model(_stiff(name), 'compliant', compiled=False)
     added = [n for n in stiff.state_names if n not in rigid.state_names]
     assert added and all(n.split('_dot')[0] in JOINTS for n in added), added
     for speed in (8.0, 30.0):
@@ -68,7 +68,7 @@ def test_stiff_joints_reproduce_the_rigid_model(name, tmp_path):
 
 
 def test_energy_is_conserved_with_the_joints():
-    m = Model(load_vehicle('sport_2004'), 'full', compiled=False)
+    m = Model(load_vehicle('sport_2004'), 'compliant', compiled=False)
     x0 = m.straight_state(10.0)
     for name, dv in (('r2', -0.003), ('frame_twist', 0.002), ('rider_lean', 0.02),
                      ('rider_lean_dot', -0.2), ('frame_twist_dot', 0.3)):
@@ -98,7 +98,7 @@ def _mirror(model):
 
 def test_mirror_symmetry_with_the_joints():
     vehicle = load_vehicle('sport_2004')
-    m = Model(vehicle, 'full', compiled=False, tyres=_symmetric_tyres(vehicle))
+    m = Model(vehicle, 'compliant', compiled=False, tyres=_symmetric_tyres(vehicle))
     mirror = _mirror(m)
     flip_u = np.array([-1.0, 1.0, -1.0])     # steering torque, drive force, lean torque
     rng = np.random.default_rng(13)
@@ -112,7 +112,7 @@ def test_mirror_symmetry_with_the_joints():
 
 
 def test_rider_lean_torque_is_an_input():
-    m = Model(load_vehicle('sport_2004'), 'full', compiled=False)
+    m = Model(load_vehicle('sport_2004'), 'compliant', compiled=False)
     assert m.input_names == ['steering_torque', 'drive_force', 'rider_lean_torque']
     trim = straight(m, 10.0)
     assert trim.converged and len(trim.u) == 2       # the lean torque is held at 0
@@ -129,7 +129,7 @@ def test_rider_lean_torque_is_an_input():
 
 def test_sport_2004_wobble_least_damped_at_medium_speed():
     """Sharp et al. 2004: with frame twist the wobble is least damped near 13 m/s, ~7.6 Hz."""
-    m = Model(load_vehicle('sport_2004'), 'full')
+    m = Model(load_vehicle('sport_2004'), 'compliant')
     speeds = np.arange(5.0, 60.01, 2.5)
     sweep = EigenSweep(m, speeds)
     assert all(t.converged for t in sweep.trims)
@@ -155,7 +155,7 @@ def test_lean_torque_manoeuvre_drives_the_lean_joint(tmp_path):
     assert man.leans and CHANNELS[2] == 'rider_lean_torque'
     assert man.value(0.55) == (0.0, 0.0, 60.0) and man.value(0.7) == (0.0, 0.0, 0.0)
     out = tmp_path / 'run.csv'
-    assert main(['simulate', 'sport_2004', '--model', 'full', '--duration', '1.0',
+    assert main(['simulate', 'sport_2004', '--model', 'compliant', '--duration', '1.0',
                  '--speed', '20', '--input', path, '--out', str(out), '--every', '20']) == 0
     with open(out, encoding='utf-8') as fh:
         head = fh.readline().strip().split(',')

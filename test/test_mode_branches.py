@@ -245,7 +245,7 @@ def test_full_three_wheeler_in_a_turn_has_its_weave_on_two_speeds():
 def test_compliance_joint_modes_are_named_by_their_joint(models, name):
     # issue 13's full models have frame twist and rider lean joints: their modes are out of
     # the symmetry plane and get their own labels (no state falls into an unnamed group)
-    m = models(name, 'full')
+    m = models(name, 'compliant')
     sw = EigenSweep(m, [10.0, 20.0])
     assert 'other' not in sw.basis.groups and 'other' not in sw.names
     lean = [i for i, n in enumerate(sw.names) if n == 'rider_lean']

@@ -55,7 +55,7 @@ def test_four_link_keeps_the_steering_tubes_parallel_to_the_head():
     # Parallelogram: for any roll, pitch and arm angle, both outer tubes keep the main
     # body's orientation (they translate), and their axes stay parallel to the steering head.
     vehicle = load_vehicle('mp3')
-    assembled = assemble_system(vehicle, 'full')
+    assembled = assemble_system(vehicle, 'compliant')
     bodies = {b.name: b for b in assembled.system.bodies}
     main = bodies['main_body'].rot
     q = assembled.system.q

@@ -18,7 +18,7 @@ def test_rider_lean_torque_topic(ros_context, executor):
 
     from mp3_sim.ros.simulator_node import SimulatorNode
 
-    params = {'vehicle': 'sport_2004', 'model': 'full', 'real_time_factor': 0.0,
+    params = {'vehicle': 'sport_2004', 'model': 'compliant', 'real_time_factor': 0.0,
               'initial_speed': 10.0, 'compiled': False, 'start_paused': True}
     sim = SimulatorNode(context=ros_context, namespace='/lean',
                         parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])

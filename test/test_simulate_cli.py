@@ -36,7 +36,8 @@ def test_mcap_run_is_readable_with_every_topic(tmp_path):
     from mcap_ros2.decoder import DecoderFactory
     out = tmp_path / 'run.mcap'
     manoeuvre = os.path.join(REPO, 'config', 'manoeuvres', 'wobble_impulse.yaml')
-    res = _run('mp3', '--duration', '0.3', '--input', manoeuvre, '--out', str(out))
+    res = _run('mp3', '--model', 'compliant', '--duration', '0.3', '--input', manoeuvre,
+               '--out', str(out))
     assert res.returncode == 0, res.stderr
     topics = ['/mp3/joint_states', '/mp3/odom', '/mp3/steering_torque', '/mp3/drive_force']
     counts = dict.fromkeys(topics, 0)
@@ -61,7 +62,7 @@ def test_mcap_run_is_readable_with_every_topic(tmp_path):
     assert every['/robot_description'][0].data.startswith('<?xml')
     assert [t.child_frame_id for t in every['/tf_static'][0].transforms] == ['rider']
     # every body of the model: the fixed rider on /tf_static, the rest on /tf, one marker each
-    n_bodies = len(Model(load_vehicle('mp3'), 'full', compiled=False).bodies())
+    n_bodies = len(Model(load_vehicle('mp3'), 'compliant', compiled=False).bodies())
     assert len(every['/tf'][-1].transforms) == n_bodies - 1
     assert len(every['/mp3/scene'][0].markers) == n_bodies
     # the mp3 file declares a frame twist and a rider lean (issue 13): their joints follow

@@ -142,9 +142,9 @@ def test_full_mp3_with_its_compliance_enters_a_20_m_circle_at_10_mps():
     steering torque, excite the lightly damped steering-head (frame-twist) wobble and pass
     the steering lock at 0.47 s.
     """
-    model = Model(load_vehicle('mp3'), 'full', compiled=False)
+    model = Model(load_vehicle('mp3'), 'compliant', compiled=False)
     assert {'frame_twist', 'rider_lean'} <= set(model.state_names) and model.nu == 3
-    stepper = straight_stepper(model, 10.0, 1e-3, 10)
+    stepper = straight_stepper(model, 10.0, 1e-3, chunk=10)
     drv = VirtualDriver(model, speed=10.0, radius=20.0)
     peak_steer = 0.0
     while stepper.t < 6.0 - 1e-9:

@@ -14,6 +14,7 @@ import threading
 from mp3_analysis.cli_common import parse_speeds
 from mp3_analysis.robustness.space import METHODS
 from mp3_sim.errors import InputError
+from mp3_sim.model import VARIANTS
 
 # Dask, SALib, pyarrow and the models load when the study runs (inside the functions below),
 # so that `mp3-stability --help` and the other sub-commands do not pay for them.
@@ -40,7 +41,7 @@ def register(sub):
                    help='continue the study in --out: compute only the missing samples')
     p.add_argument('--parameters', default='',
                    help='comma list of parameters to sample (default: every ranged one)')
-    p.add_argument('--model', default='simplified', choices=('simplified', 'full'))
+    p.add_argument('--model', default='simplified', choices=VARIANTS)
     p.add_argument('--compiled', action='store_true',
                    help='workers use the compiled models from the cache $MP3_STABILITY_CACHE '
                         '(faster; default: the CasADi virtual machine, as the study)')

@@ -20,9 +20,9 @@ from mp3_analysis.robustness.metrics import Grid
 from mp3_analysis.robustness.report import write_outputs
 from mp3_analysis.robustness.store import ResultStore
 from mp3_sim.errors import InputError
+from mp3_sim.model import VARIANTS
 from mp3_sim.vehicle_params import load_vehicle
 
-VARIANTS = ('simplified', 'full')
 
 
 @dataclass

@@ -42,7 +42,7 @@ from mp3_analysis.mcap_log import McapLogger
 from mp3_analysis.ros.mcap_ros import TopicRecorder
 from mp3_analysis.ros.visual_recording import ModelStateVisuals
 from mp3_sim.errors import InputError
-from mp3_sim.model import Model
+from mp3_sim.model import Model, VARIANTS
 from mp3_sim.ros.node_common import DEFAULT_NAMESPACE, one_of, Params, positive, run, STATE_QOS
 from mp3_sim.vehicle_params import load_vehicle
 
@@ -123,8 +123,8 @@ class AnalysisNode(Node):
         super().__init__(self.NODE_NAME, **kwargs)
         p = Params(self)
         self.vehicle = p.get('vehicle', 'mp3', str, lambda s: bool(s), 'a vehicle name or path')
-        self.variant = p.get('model', 'full', str, one_of('full', 'simplified'),
-                             'full, simplified')
+        self.variant = p.get('model', 'full', str, one_of(*VARIANTS),
+                             ', '.join(VARIANTS))
         self.speeds = p.get('speeds', [10.0, 20.0], 'float_list',
                             lambda v: bool(v) and all(0 < s <= 100 for s in v),
                             'one or more speeds in 0 .. 100 m/s')

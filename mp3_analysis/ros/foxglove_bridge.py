@@ -39,7 +39,7 @@ from std_msgs.msg import Float64, Float64MultiArray
 
 from mp3_analysis.mcap_visual import PLOTS
 from mp3_sim.integrators import Layout
-from mp3_sim.model import Model
+from mp3_sim.model import Model, VARIANTS
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, one_of, Params, positive,
                                      run, STATE_QOS)
 from mp3_sim.vehicle_params import load_vehicle
@@ -95,7 +95,8 @@ class FoxgloveNode(Node):
         p = Params(self)
         vehicle = p.get('vehicle', 'mp3', str, lambda s: bool(s), 'a vehicle name or path')
         overrides = p.get('overrides', [], 'str_list')
-        variant = p.get('model', 'full', str, one_of('full', 'simplified'), 'full, simplified')
+        variant = p.get('model', 'full', str, one_of(*VARIANTS),
+                        ', '.join(VARIANTS))
         host = p.get('host', '127.0.0.1', str, lambda s: bool(s), 'an interface address')
         port = p.get('port', 8765, int, lambda x: 0 <= x <= 65535, '0 .. 65535')
         rate = p.get('rate', 30.0, float, positive, '> 0 Hz')

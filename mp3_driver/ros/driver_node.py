@@ -54,7 +54,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
 from mp3_driver.controller import lean_limited_speed, MAX_LEAN, VirtualDriver
-from mp3_sim.model import Model
+from mp3_sim.model import Model, VARIANTS
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS, one_of, Params,
                                      run, STATE_QOS)
 from mp3_sim.vehicle_params import load_vehicle
@@ -183,8 +183,8 @@ class DriverNode(Node):
         return {
             'vehicle': p.get('vehicle', 'mp3', str, bool, 'a vehicle name or path'),
             'overrides': p.get('overrides', [], 'str_list'),
-            'model': p.get('model', 'full', str, one_of('full', 'simplified'),
-                           'full, simplified'),
+            'model': p.get('model', 'full', str, one_of(*VARIANTS),
+                           ', '.join(VARIANTS)),
             'speed': p.get('speed', 10.0, float, lo=0.0, hi=100.0, accepted='0 .. 100 m/s',
                            live=True),
             'radius': p.get('radius', 0.0, float, lambda x: x == 0 or abs(x) >= 2.0,

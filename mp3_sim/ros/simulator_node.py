@@ -129,9 +129,9 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         model = Model(load_vehicle(cfg['vehicle'], cfg['overrides'] or None), cfg['model'],
                       compiled=cfg['compiled_model'])
         chunk = max(1, int(round(1.0 / (cfg['publish_rate'] * cfg['dt']))))
-        self.core = straight_stepper(model, cfg['initial_speed'], cfg['dt'], chunk,
-                                     cfg['compiled'], cfg['max_roll'], cfg['max_steer'],
-                                     cfg['limits'])
+        self.core = straight_stepper(model, cfg['initial_speed'], cfg['dt'], chunk=chunk,
+                                     compiled=cfg['compiled'], max_roll=cfg['max_roll'],
+                                     max_steer=cfg['max_steer'], limits=cfg['limits'])
         self.rtf = cfg['real_time_factor']
         self.period = chunk * cfg['dt']          # simulated time per publish (s)
         self._paused = cfg['start_paused']

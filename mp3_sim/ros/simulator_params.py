@@ -2,6 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 """The simulator node's parameters: declared, typed and checked (table: docs/contracts.md)."""
 
+from mp3_sim.model import VARIANTS
 from mp3_sim.ros.node_common import one_of
 from mp3_sim.stepper import MAX_FORCE, MAX_TORQUE
 
@@ -14,8 +15,8 @@ def read_parameters(p):
         'vehicle': p.get('vehicle', 'mp3', str, bool, 'a vehicle name or path'),
         'overrides': p.get('overrides', [], 'str_list',
                            description='key=value overrides of the vehicle file'),
-        'model': p.get('model', 'full', str, one_of('full', 'simplified'),
-                       'full, simplified'),
+        'model': p.get('model', 'full', str, one_of(*VARIANTS),
+                       ', '.join(VARIANTS)),
         'dt': dt,
         'publish_rate': p.get('publish_rate', 100.0, float, lo=1e-3, hi=1.0 / dt,
                               accepted=f'1e-3 .. 1/dt = {1.0 / dt:g} Hz'),

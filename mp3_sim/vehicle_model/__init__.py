@@ -21,9 +21,13 @@ are relative to their carrier. Positive pitch is nose down (right-handed about y
 steer turns left (right-handed about the steering axis, pointing up), positive roll leans
 right, beta > 0 lifts the left tube.
 
-Variants:
-  ``full``: all coordinates free, tyres are radial spring-dampers, suspensions with tabulated
-  springs, Magic Formula tyres with relaxation.
+Variants (:data:`VARIANTS`):
+  ``full``: the paper's model, all coordinates free, rigid frame and rider fixed to the main
+  body (14 coordinates for the three-wheeler: x, y, psi, r2, phi, theta2, theta3, beta, delta,
+  theta11, theta12, chi2, chi11, chi12), tyres are radial spring-dampers, suspensions with
+  tabulated springs, Magic Formula tyres with relaxation.
+  ``compliant``: ``full`` plus the compliance joints the vehicle file declares (``rear_twist``,
+  ``frame_twist``, ``rider_lean``; the rider lean adds the lean-torque input).
   ``simplified``: suspensions locked (theta2 = theta3, lever angles 0), tyres rigid and thin.
   r2, the pitch and beta become dependent coordinates (all wheels on the ground), solved by
   Newton steps with implicit-function derivatives; the normal loads are the contact reactions
@@ -60,13 +64,13 @@ the state names (``<coordinate>``, ``<coordinate>_dot``) and the body poses foll
 coordinate list, the frames and the body table.
 """
 
-from mp3_sim.vehicle_model.assembly import (AssembledSystem, assemble_system, build_model,
-                                            model_definition)
+from mp3_sim.vehicle_model.assembly import (VARIANTS, AssembledSystem, assemble_system,
+                                            build_model, model_definition)
 from mp3_sim.vehicle_model.definition import BodyInfo, ModelDefinition, ModelSymbols
 from mp3_sim.vehicle_model.forces import CONTACT_EPS, smooth_pos
 from mp3_sim.vehicle_model.kinematics import IGNORABLE, NAMES_2W, NAMES_3W
 from mp3_sim.vehicle_model.parameters import Params
 
 __all__ = ['AssembledSystem', 'BodyInfo', 'CONTACT_EPS', 'IGNORABLE', 'ModelDefinition',
-           'ModelSymbols', 'NAMES_2W', 'NAMES_3W', 'Params', 'assemble_system', 'build_model',
-           'model_definition', 'smooth_pos']
+           'ModelSymbols', 'NAMES_2W', 'NAMES_3W', 'Params', 'VARIANTS', 'assemble_system',
+           'build_model', 'model_definition', 'smooth_pos']

@@ -19,7 +19,10 @@ from mp3_sim.vehicle_model.forces import (add_drag, add_rider_inputs, add_spring
 from mp3_sim.vehicle_model.kinematics import coordinate_set, vehicle_kinematics
 from mp3_sim.vehicle_model.parameters import ParamReader
 
-VARIANTS = ('full', 'simplified')
+#: Model variants: the paper's 14-DOF ``full`` model (rigid frame, rider fixed), the
+#: ``simplified`` one (locked suspensions, rigid thin tyres) and ``compliant`` (``full`` plus
+#: the compliance joints the vehicle file declares: frame_twist, rear_twist, rider_lean).
+VARIANTS = ('full', 'simplified', 'compliant')
 
 
 @dataclass
@@ -56,8 +59,8 @@ def assemble_system(vehicle, variant='full', tyres=None):
     ----------
     vehicle : Vehicle
         A loaded vehicle (:func:`mp3_sim.vehicle_params.load_vehicle`).
-    variant : {'full', 'simplified'}
-        Ignored for the Whipple bicycle (always simplified).
+    variant : {'full', 'simplified', 'compliant'}
+        See :data:`VARIANTS`; ignored for the Whipple bicycle (always simplified).
     tyres : dict, optional
         'rear', 'front' -> tyre models; loaded from the vehicle file when None.
 
@@ -66,10 +69,11 @@ def assemble_system(vehicle, variant='full', tyres=None):
     AssembledSystem
     """
     if variant not in VARIANTS:
-        raise InputError(f"model variant {variant!r} is not one of 'full', 'simplified'")
+        raise InputError(f"model variant {variant!r} is not one of "
+                         f"{', '.join(repr(v) for v in VARIANTS)}")
     if vehicle.architecture == 'whipple':
         variant = 'simplified'
-    if variant == 'full' and vehicle.get('frame', 'suspended') == 'rigid':
+    if variant != 'simplified' and vehicle.get('frame', 'suspended') == 'rigid':
         raise InputError("a 'frame: rigid' vehicle has no suspensions: use the simplified "
                          'model', vehicle.path)
     tyres = load_vehicle_tyres(vehicle) if tyres is None else tyres

@@ -65,8 +65,11 @@ def coordinate_set(vehicle, variant):
     ----------
     vehicle : Vehicle
         Decides the architecture and the front suspension kind (lever or telescopic).
-    variant : {'full', 'simplified'}
-        ``simplified`` locks the suspensions (theta2 = theta3, front strokes 0) and makes
+    variant : {'full', 'simplified', 'compliant'}
+        ``full`` is the paper's model: every suspension free, rigid frame, rider fixed to the
+        main body (no compliance joint, whatever the file declares). ``compliant`` adds the
+        compliance joints the file declares (:data:`COMPLIANCE_JOINTS`). ``simplified`` locks
+        the suspensions and the declared joints (theta2 = theta3, front strokes 0) and makes
         r2, theta3 (and beta) dependent on the rigid contacts.
 
     Returns
@@ -79,7 +82,8 @@ def coordinate_set(vehicle, variant):
             and vehicle.get('front_suspension.type', 'lever') == 'telescopic'):
         names = [('z1' if n == 'theta1' else n) for n in names]
     after = names.index('theta3') + 1
-    names[after:after] = declared_joints(vehicle)
+    if variant != 'full':    # locked at 0 in simplified: the same equations as before the split
+        names[after:after] = declared_joints(vehicle)
     rigid = variant == 'simplified'
     if rigid:
         locked = ['theta2'] + [n for n in names if n in LOCKED_IN_SIMPLIFIED]
