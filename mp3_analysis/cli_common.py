@@ -5,7 +5,6 @@
 import csv
 import json
 import math
-import os
 import sys
 
 import numpy as np
@@ -63,6 +62,15 @@ def add_vehicle_args(p, speeds_default='1:50:1', radius=True):
     p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                    help='override a vehicle parameter, e.g. steering_damping=2x')
     p.add_argument('--format', default='csv', choices=('csv', 'json'))
+    add_compile_arg(p)
+
+
+def add_compile_arg(p):
+    """Add --no-compile (the CasADi virtual machine even where a C compiler exists)."""
+    p.add_argument('--no-compile', action='store_true',
+                   help='use the CasADi virtual machine (same numbers, slower) instead of the '
+                        'compiled cache; default: compiled where a C compiler exists (the '
+                        'first compile of a model takes a while and says so on stderr)')
 
 
 def add_model_arg(p, default):
@@ -78,10 +86,16 @@ def load_model(args):
     """Load the vehicle (with overrides) and build its model."""
     # the loader checks each 'key=value' / 'key=2x' item and names a bad one
     vehicle = load_vehicle(args.vehicle, overrides=list(args.set))
-    # Sweeps and trims are fast on the CasADi virtual machine (a 100-speed sweep is well under
-    # a second); compiling pays off for simulation only. MP3_STABILITY_COMPILE=1 compiles.
-    return Model(vehicle, args.model,
-                 compiled=os.environ.get('MP3_STABILITY_COMPILE', '') not in ('', '0'))
+    return Model(vehicle, args.model, compiled=compile_mode(args))
+
+
+def compile_mode(args):
+    """``Model(compiled=...)`` of a command: 'auto' (C where a compiler exists), or False.
+
+    The compiled functions give the numbers of the virtual machine (the same operations in the
+    same order); ``--no-compile`` or ``MP3_STABILITY_NO_COMPILE=1`` forces the machine.
+    """
+    return False if getattr(args, 'no_compile', False) else 'auto'
 
 
 def progress_printer(label, total):

@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from mp3_analysis.cli_common import add_model_arg, load_model
+from mp3_analysis.cli_common import add_compile_arg, add_model_arg, compile_mode, load_model
 from mp3_analysis.mcap_log import McapLogger
 from mp3_analysis.mcap_visual import stamp as _stamp, VisualRecorder
 from mp3_driver.manoeuvre import load
@@ -41,6 +41,7 @@ def register(sub):
     p.add_argument('--every', type=int, default=10, help='record every N steps (default 10)')
     p.add_argument('--out', default=None, help='FILE.csv or FILE.mcap (default: CSV on stdout)')
     p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
+    add_compile_arg(p)
     p.set_defaults(func=run)
 
 
@@ -70,7 +71,8 @@ def run(args):
         def inputs(t):
             return tuple(base)
     res = simulate(model, args.duration, x0=trim.x, inputs=inputs, dt=args.dt,
-                   method=args.method, record_every=args.every)
+                   method=args.method, record_every=args.every,
+                   compiled=compile_mode(args) == 'auto')
     print(f'simulate: {res.status} at t = {res.t_stop:.3f} s {res.reason}'.rstrip(),
           file=sys.stderr)
     if args.out and args.out.endswith('.mcap'):

@@ -26,6 +26,7 @@ import math
 import time
 
 from mp3_analysis import validation_sharp1971
+from mp3_analysis.cli_common import add_compile_arg, compile_mode
 from mp3_analysis.steering_torque_figure import steering_torque_parts_figure
 from mp3_analysis.study import claims, figures, report
 from mp3_analysis.study.sweeps import Study, turn_speed_limit, VEHICLES
@@ -103,12 +104,15 @@ def _full_figures(st):
     figures.mode_shapes(st, 20.0, 'full')
 
 
-def run_study(out_dir='results', quick=False, full=True, log=None):
-    """Run the whole study into ``out_dir``; return the list of checks (claims rows)."""
+def run_study(out_dir='results', quick=False, full=True, log=None, compiled='auto'):
+    """Run the whole study into ``out_dir``; return the list of checks (claims rows).
+
+    ``compiled``: as :class:`mp3_sim.model.Model` (default: C where a compiler exists).
+    """
     import matplotlib
     matplotlib.use('Agg')
     t0 = time.perf_counter()
-    st = Study(out_dir, quick=quick, log=log)
+    st = Study(out_dir, quick=quick, log=log, compiled=compiled)
     _paper_figures(st)
     if full:
         _full_figures(st)
@@ -126,4 +130,6 @@ def register(sub):
     p.add_argument('--out', default='results', help='output folder (default results/)')
     p.add_argument('--quick', action='store_true', help='coarse speed grids (for tests)')
     p.add_argument('--no-full', action='store_true', help='skip the full 14-DOF figures')
-    p.set_defaults(func=lambda a: (run_study(a.out, a.quick, not a.no_full), 0)[1])
+    add_compile_arg(p)
+    p.set_defaults(func=lambda a: (run_study(a.out, a.quick, not a.no_full,
+                                             compiled=compile_mode(a)), 0)[1])

@@ -34,10 +34,15 @@ def turn_speed_limit(radius, gravity):
 class Study:
     """Runs the sweeps (cached) and keeps their results for figures, claims and report."""
 
-    def __init__(self, out_dir, quick=False, log=None):
-        """Prepare the output folder; ``quick`` uses coarser speed grids (tests)."""
+    def __init__(self, out_dir, quick=False, log=None, compiled='auto'):
+        """Prepare the output folder; ``quick`` uses coarser speed grids (tests).
+
+        ``compiled``: as :class:`mp3_sim.model.Model` ('auto': the compiled cache where a C
+        compiler exists, else the virtual machine; the same numbers).
+        """
         self.out = out_dir
         self.quick = quick
+        self.compiled = compiled
         self.log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
         os.makedirs(out_dir, exist_ok=True)
         self.figures = []          # (file, caption)
@@ -45,11 +50,11 @@ class Study:
         self.models = {}
 
     def model(self, name, variant, overrides=None):
-        """Return a Model of a shipped vehicle (virtual machine: sweeps are fast, no compile)."""
+        """Return a Model of a shipped vehicle (compiled as the study says, :attr:`compiled`)."""
         key = (name, variant, tuple(overrides or ()))
         if key not in self.models:
             self.models[key] = Model(load_vehicle(name, overrides=list(overrides or [])),
-                                     variant, compiled=False)
+                                     variant, compiled=self.compiled)
         return self.models[key]
 
     def gravity(self, name):
