@@ -27,6 +27,7 @@ from mp3_sim.buffered import BufferedFunction
 from mp3_sim.codegen import compile_functions, compiler
 from mp3_sim.errors import InputError
 from mp3_sim.spring import spring_energy
+from mp3_sim.state_space import Linearization
 from mp3_sim.tyre_adapter import load_vehicle_tyres
 from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, VARIANTS, build_model
 
@@ -88,6 +89,20 @@ class Model:
         self._fun = None
         self._buffers = threading.local()     # per thread: name -> BufferedFunction
         self._total_weight = None
+
+    def __repr__(self):
+        """Vehicle, variant, sizes and how it evaluates.
+
+        Examples
+        --------
+        >>> from mp3_sim.vehicle_params import load_vehicle
+        >>> Model(load_vehicle('mp3'), 'full', compiled=False)
+        Model('mp3', 'full': 14 coordinates, 28 states, 0 loads, 2 inputs, virtual machine)
+        """
+        how = {True: 'compiled', False: 'virtual machine', 'auto': 'compiled if possible'}
+        return (f'Model({self.vehicle.name!r}, {self.variant!r}: '
+                f'{len(self.definition.coords_full)} coordinates, {self.nx} states, {self.nz} '
+                f'loads, {self.nu} inputs, {how.get(self._want_compiled, self._want_compiled)})')
 
     # ---- compiled functions --------------------------------------------------------
     @property
@@ -207,7 +222,7 @@ class Model:
         return self.solve_z(x, z, u, diss) if z is None else np.asarray(z, float)
 
     def linearize(self, x, z=None, u=(0.0, 0.0), diss=1.0):
-        """Return the exact state matrix A and input matrix B at (x, z, u).
+        """Return the exact state matrix A and input matrix B at (x, z, u), with their names.
 
         Rigid contacts: the algebraic loads are eliminated by the implicit-function theorem,
         A = f_x - f_z g_z^-1 g_x, so A is the Jacobian of the underlying ODE.
@@ -219,13 +234,30 @@ class Model:
 
         Returns
         -------
-        A : numpy.ndarray (nx, nx)
-            d x' / d x (1/s and the units of the state ratios).
-        B : numpy.ndarray (nx, 2)
-            d x' / d u.
+        mp3_sim.state_space.Linearization
+            ``A`` (nx, nx): d x' / d x (1/s and the units of the state ratios); ``B`` (nx, nu):
+            d x' / d u; the state and input names and the operating point. It unpacks as the
+            pair: ``A, B = model.linearize(x)``.
+
+        Examples
+        --------
+        >>> from mp3_sim.trim import straight
+        >>> from mp3_sim.vehicle_params import load_vehicle
+        >>> model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+        >>> trim = straight(model, 10.0)
+        >>> lin = model.linearize(trim.x, trim.z, trim.u)
+        >>> A, B = lin
+        >>> A.shape == (model.nx, model.nx) and lin.input_names == model.input_names
+        True
         """
         z = self._z(x, z, u, diss)
-        return self.eliminate_loads(self.jacobians(x, z, u, diss))
+        return self.linearization(self.eliminate_loads(self.jacobians(x, z, u, diss)), x, z,
+                                  u, diss)
+
+    def linearization(self, pair, x, z=None, u=(0.0, 0.0), diss=1.0):
+        """Return an (A, B) pair at (x, z, u) as a :class:`~mp3_sim.state_space.Linearization`."""
+        return Linearization(pair[0], pair[1], self.state_names, self.input_names, x, z,
+                             self.full_input(u), diss)
 
     def eliminate_loads(self, jacobians):
         """State and input matrices (A, B) from the DAE Jacobians of :meth:`jacobians`.

@@ -33,6 +33,12 @@ class SimResult:
         self.t_stop = t_stop
         self.t_events = []            # per event of simulate(events=...): times (s)
 
+    def __repr__(self):
+        """Model, status, samples and stop time."""
+        return (f'SimResult({self.model.name}, {self.status}, {len(self.t)} samples, '
+                f't_stop = {self.t_stop:.4g} s' + (f': {self.reason}' if self.reason else '')
+                + ')')
+
     @property
     def names(self):
         """Names of the columns of ``states``."""

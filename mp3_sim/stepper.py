@@ -141,6 +141,11 @@ class Stepper:
         self.trim = None       # the steady state the run started from, when there is one
         self.reset()
 
+    def __repr__(self):
+        """Model, method, time and status."""
+        return (f'Stepper({self.model.name}, {self.method}, dt = {self.dt:g} s, '
+                f't = {self.t:.4g} s, {self.status})')
+
     # --- state ----------------------------------------------------------------------------
     def reset(self):
         """Back to the initial state and inputs; status 'running' (the time keeps running)."""

@@ -34,6 +34,13 @@ class TrimResult:
         self.iterations = iterations
         self._jacobians = None
 
+    def __repr__(self):
+        """Speed, radius, roll, steer, and whether it converged."""
+        return (f'TrimResult({self.model.name}, {self.speed:g} m/s, R = {self.radius:g} m: '
+                f'roll {self.value("phi"):.4g} rad, steer {self.value("delta"):.4g} rad, '
+                f'{"converged" if self.converged else "not converged"}, '
+                f'residual {self.residual:.3g})')
+
     def jacobians(self):
         """Return the model's DAE Jacobians here (:meth:`Model.jacobians`), evaluated once."""
         if self._jacobians is None:
@@ -41,8 +48,9 @@ class TrimResult:
         return self._jacobians
 
     def linearize(self):
-        """Return (A, B) here, as :meth:`Model.linearize` gives them (cached Jacobians)."""
-        return self.model.eliminate_loads(self.jacobians())
+        """Return the linearization here, as :meth:`Model.linearize` (cached Jacobians)."""
+        return self.model.linearization(self.model.eliminate_loads(self.jacobians()), self.x,
+                                        self.z, self.u)
 
     def value(self, name):
         """Return a state by name, or 0.0 when the model has no such state."""
