@@ -50,8 +50,9 @@ def _spin(executor, node, wall):
             node.overruns - ov0)
 
 
-def _measure(make, wall=WALL, repeat=3):
+def _measure(make, wall=None, repeat=3):
     """Build nodes with ``make(ctx)`` (the first is the simulator), spin; return the runs."""
+    wall = WALL if wall is None else wall
     import rclpy
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
@@ -94,6 +95,9 @@ def _lockstep(ctx):
 
 
 def run(args):
+    global WALL, IDLE_WALL
+    if getattr(args, 'quick', False):     # smoke run: short waits
+        WALL, IDLE_WALL = 0.5, 1.0
     repeat = max(1, min(args.repeat, 3))
     runs, status = _measure(lambda ctx: [_default(ctx)], repeat=repeat)
     speed = statistics.median(r[1] for r in runs)

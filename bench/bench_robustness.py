@@ -66,7 +66,10 @@ def _empty_task_seconds(client):
 
 
 def run(args):
-    repeat = max(3, min(args.repeat, 5))
+    global BATCH, EMPTY_TASKS
+    if getattr(args, 'quick', False):     # smoke run: one small batch
+        BATCH, EMPTY_TASKS = 2, 10
+    repeat = 1 if getattr(args, 'quick', False) else max(3, min(args.repeat, 5))
     kw = dict(threads_per_worker=1, processes=True, dashboard_address=':0')
     with LocalCluster(n_workers=1, **kw) as c1, Client(c1) as one, \
             LocalCluster(n_workers=2, **kw) as c2, Client(c2) as two:
@@ -82,7 +85,7 @@ def run(args):
         empty = _empty_task_seconds(one)
     med = {label: statistics.median(t) for label, t in times.items()}
     for label, t in times.items():
-        q = statistics.quantiles(t, n=4)
+        q = statistics.quantiles(t, n=4) if len(t) >= 2 else [t[0]] * 3
         report(f'{label}, {BATCH} samples', med[label], (q[0], q[2]),
                extra=f'{BATCH / med[label]:.3g} samples/s')
     bare, one_s, two_s = (med[label] for label, _c in runs)

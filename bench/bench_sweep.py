@@ -12,6 +12,7 @@ from one run only.
 import numpy as np
 
 from bench import meijaard
+from bench import harness
 from bench.harness import measure, report
 from mp3_analysis.stability import EigenSweep
 from mp3_sim.model import Model
@@ -38,7 +39,8 @@ def run(args):
             model = Model(load_vehicle(name), variant, compiled=compiled)
             model.functions()   # a compile is not part of the sweep time
             med, spread, _ = measure(lambda: EigenSweep(model, speeds, radius),
-                                     repeat=max(3, args.repeat // 2), min_time=0.0)
+                                     repeat=max(1 if harness.QUICK else 3, args.repeat // 2),
+                                     min_time=0.0)
             where = 'straight' if np.isinf(radius) else f'R={radius:g} m'
             report(f'{name} {variant} {where}, 100 speeds ({label})', med, spread,
                    extra=f'{med / unit:.0f}x / {med / unit2:.0f}x Meijaard (once / per speed)')

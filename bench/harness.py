@@ -5,6 +5,10 @@
 import statistics
 import time
 
+#: Smoke mode (``python -m bench --quick``, test/test_bench.py): every measurement runs its
+#: function once; the figures are then meaningless, the point is that every benchmark runs.
+QUICK = False
+
 
 def measure(fn, repeat=7, min_time=0.2):
     """Time ``fn()``; return (median seconds per call, (q1, q3), calls per run).
@@ -12,6 +16,11 @@ def measure(fn, repeat=7, min_time=0.2):
     Each run calls ``fn`` enough times to last at least ``min_time`` seconds, so that the timer
     resolution never dominates; the median over ``repeat`` runs resists the other core's load.
     """
+    if QUICK:
+        t0 = time.perf_counter()
+        fn()
+        seconds = time.perf_counter() - t0
+        return seconds, (seconds, seconds), 1
     number = 1
     while True:
         t0 = time.perf_counter()

@@ -79,3 +79,14 @@ def test_sport_2004_wobble_and_weave_in_the_literature_range():
     assert 7.0 < wobble[0] < 9.0, wobble
     assert np.all(np.diff(wobble) < 0), wobble     # the wobble frequency falls with speed
     assert 3.2 < weave[-1] < 3.9, weave
+
+
+def test_every_variant_is_labelled_with_its_degrees_of_freedom(tmp_path):
+    # issue 22: the figures name the variant and each vehicle's independent coordinates (the
+    # paper's 14 for the full three-wheeler; 11 for the two-wheeler: no beta, one front lever)
+    from mp3_analysis.study.sweeps import Study
+    st = Study(str(tmp_path), quick=True, compiled=False, log=lambda _msg: None)
+    assert st.label('full') == 'full: mp3 14 DOF, scooter_2w 11 DOF'
+    assert st.label('simplified') == 'simplified: mp3 8 DOF, scooter_2w 7 DOF'
+    # frame twist and rider lean on both shipped files
+    assert st.label('compliant') == 'compliant: mp3 16 DOF, scooter_2w 13 DOF'

@@ -9,8 +9,10 @@
   steering damping doubled (Figs. 8-9), and in steady turns at R = 100 m (Figs. 10-11) and
   R = 13 m (Figs. 12-13), all with the simplified models, as the paper, drawn per branch;
 * root loci (real against imaginary part, speed as colour) of every case;
-* the same figures with the full 14-DOF models (the paper's announced future work), and
-  phasor diagrams of the weave and wobble mode shapes;
+* the same figures with the paper's full 14-DOF models (``full``: rigid frame, rider fixed;
+  the paper's announced future work), and phasor diagrams of the weave and wobble mode
+  shapes; every figure's title and caption name its variant and each vehicle's degrees of
+  freedom (:meth:`Study.label`);
 
 and writes PNG figures, a CSV file behind every figure, a Markdown and an HTML report (figures
 inline) whose table checks each of the paper's conclusions with our numbers

@@ -69,11 +69,11 @@ def turn_states(st, variant='simplified'):
     a1.set(xlabel='speed (m/s)', ylabel='lean into the turn (deg)', title='roll')
     a2.set(xlabel='speed (m/s)', ylabel='steer (deg)', title='steer')
     b1.set(xlabel='speed (m/s)', ylabel='steering torque (N m)',
-           title=f'steering torque, R = 13 m ({variant})')
+           title=f'steering torque, R = 13 m ({st.label(variant)})')
     for ax in (a1, a2, b1):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    fig4.suptitle(f'Fig. 4 - steady left turn R = 13 m, {variant} models')
+    fig4.suptitle(f'Fig. 4 - steady left turn R = 13 m, {st.label(variant)}')
     fields = ['vehicle', 'model', 'radius_m', 'speed_mps', 'converged', 'roll_rad',
               'steer_rad', 'steering_torque_nm', 'drive_force_n', 'pitch_rad',
               'yaw_rate_rps', 'residual']
@@ -136,9 +136,9 @@ def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
     ax_re.axhline(0, color='k', lw=0.8)
     where = _where(radius)
     ax_re.set(xlabel='speed (m/s)', ylabel='real part (1/s)',
-              title=f'{title[0]}: real parts, {where}, {variant}')
+              title=f'{title[0]}: real parts, {where}, {st.label(variant)}')
     ax_im.set(xlabel='speed (m/s)', ylabel='frequency (Hz)',
-              title=f'{title[1]}: frequencies, {where}, {variant}')
+              title=f'{title[1]}: frequencies, {where}, {st.label(variant)}')
     main = [r for r in rows if r['mode'] in MAIN]
     ax_re.set_ylim(max(min(min(r['re'] for r in main), -1) - 1, -25),
                    max(max(r['re'] for r in main), 1) + 1)
@@ -146,7 +146,7 @@ def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
     for ax in (ax_re, ax_im):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7, ncol=2)
-    ref = f'{where}, {variant}'
+    ref = f'{where}, {st.label(variant)}'
     save(st, fig_re, f'fig{numbers[0]}_real', f'{title[0]}: real parts, {ref}', rows,
          EIGEN_FIELDS)
     save(st, fig_im, f'fig{numbers[1]}_imag', f'{title[1]}: frequencies, {ref}', rows,
@@ -197,8 +197,8 @@ def root_locus(st, stem, radius, variant, overrides_3w=None):
     wob = [r['im'] for r in rows if r['mode'] == 'wobble']
     axes[0].set(ylim=(0, 1.2 * max(wob + [10.0])), ylabel='imaginary part (rad/s)')
     fig.colorbar(sc, ax=list(axes), label='speed (m/s)')
-    ref = f'{_where(radius)}, {variant}' + (' (mp3 steering damping 2x)' if overrides_3w
-                                            else '')
+    ref = f'{_where(radius)}, {st.label(variant)}' + (
+        ' (mp3 steering damping 2x)' if overrides_3w else '')
     fig.suptitle(f'Root loci, {ref}', fontsize=10)
     save(st, fig, stem, f'Root loci: {ref}', rows, EIGEN_FIELDS)
 
@@ -259,9 +259,9 @@ def mode_shapes(st, speed=20.0, variant='simplified'):
                          f'{lam.imag / 2 / math.pi:.2f} Hz, re {lam.real:.2f} 1/s', fontsize=9)
             ax.legend(fontsize=7, loc='upper left', bbox_to_anchor=(0.95, 1.05))
     fig.suptitle(f'Mode shapes (phasors of displacement amplitudes, relative to the largest), '
-                 f'{variant}', fontsize=10)
+                 f'{st.label(variant)}', fontsize=10)
     fig.tight_layout()
     save(st, fig, f'mode_shapes_{variant}_{int(speed)}mps',
-         f'Mode shapes (phasors) at {speed:g} m/s, {variant}', rows,
+         f'Mode shapes (phasors) at {speed:g} m/s, {st.label(variant)}', rows,
          ['vehicle', 'model', 'speed_mps', 'mode', 'branch', 'component', 'magnitude',
           'phase_deg'])

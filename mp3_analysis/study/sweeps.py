@@ -57,6 +57,16 @@ class Study:
                                      variant, compiled=self.compiled)
         return self.models[key]
 
+    def label(self, variant):
+        """Figure label of a variant: its name and each vehicle's degrees of freedom.
+
+        The degrees of freedom are the independent generalized coordinates (pose and wheel
+        spins included), e.g. ``full: mp3 14 DOF, scooter_2w 11 DOF``.
+        """
+        dofs = ', '.join(f'{name} {len(self.model(name, variant).definition.coords_independent)}'
+                         ' DOF' for name, _label in VEHICLES)
+        return f'{variant}: {dofs}'
+
     def gravity(self, name):
         """Gravity (m/s^2) of a shipped vehicle, from its file."""
         return float(self.model(name, 'simplified').vehicle.get('gravity'))

@@ -54,6 +54,7 @@ from mp3_sim.errors import InputError
 from mp3_sim.parameter_ranges import section_file_ranges
 from mp3_sim.tyre.base import TyreModel
 from mp3_sim.tyre.magic_formula import EQ_EPS
+from mp3_sim.yaml_io import load_yaml_file
 
 __all__ = ['MFMCTyre', 'read_mfmc', 'write_mfmc', 'FORMAT', 'SCHEMA']
 
@@ -124,8 +125,7 @@ def read_tyre_document(path, fmt, kind):
     file (and the line of a YAML syntax error).
     """
     try:
-        with open(path, encoding='utf-8') as fh:
-            doc = yaml.safe_load(fh)
+        doc = load_yaml_file(str(path))
     except OSError as exc:
         raise InputError(f'cannot read tyre file: {exc.strerror}', str(path)) from None
     except yaml.YAMLError as exc:

@@ -14,8 +14,6 @@ import copy
 import functools
 import os
 
-import yaml
-
 from mp3_sim.errors import InputError
 from mp3_sim.parameter_ranges import file_ranges, section_file_ranges
 from mp3_sim.parameter_ranges import tyre_unit as parameter_tyre_unit
@@ -25,6 +23,7 @@ from mp3_sim.tyre.linear import KEYS as LINEAR_KEYS
 from mp3_sim.tyre.linear import LinearTyre, read_linear
 from mp3_sim.tyre.mfmc import read_mfmc
 from mp3_sim.tyre.tir import read_tir
+from mp3_sim.yaml_io import load_yaml_file
 
 __all__ = ['tyre_coefficients', 'tyre_ranges', 'tyre_sources', 'tyre_unit', 'load_tyre_with',
            'is_tir', 'raw_yaml']
@@ -96,13 +95,7 @@ def raw_yaml(path):
 
 
 def _raw(path):
-    return copy.deepcopy(_raw_cached(path, os.path.getmtime(path)))
-
-
-@functools.lru_cache(maxsize=64)
-def _raw_cached(path, _mtime):
-    with open(path, encoding='utf-8') as fh:
-        return yaml.safe_load(fh)
+    return load_yaml_file(path)
 
 
 def tyre_ranges(name, prefix=''):

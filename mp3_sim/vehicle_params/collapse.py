@@ -11,17 +11,15 @@ import math
 import yaml
 
 from mp3_sim.errors import InputError
+from mp3_sim.yaml_io import load_yaml_file
 
 
 def read_yaml(path):
     """Return the top-level mapping of the YAML file ``path`` (InputError naming the line)."""
     try:
-        with open(path, encoding='utf-8') as fh:
-            text = fh.read()
+        raw = load_yaml_file(path)
     except OSError as exc:
         raise InputError(f'cannot read the file ({exc.strerror})', where=path) from None
-    try:
-        raw = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, 'problem_mark', None) or getattr(exc, 'context_mark', None)
         where = f'{path}:{mark.line + 1}' if mark is not None else path
