@@ -16,6 +16,7 @@ an input vector, so overrides never recompile.
 """
 
 import hashlib
+import os
 import threading
 from typing import NamedTuple
 
@@ -33,18 +34,29 @@ from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, VARIANTS, build_model
 
 __all__ = ['BodyData', 'Model', 'VARIANTS']
 
-_DEFINITIONS = {}
+_DEFINITIONS = {}     # (variant, hash of f) -> definition: one per structure
+_BUILT = {}           # (variant, vehicle data, tyre file versions) -> definition
 
 
-def _definition(vehicle, variant, tyres):
+def _definition(vehicle, variant, tyres, own_tyres):
     """Build (or reuse) the symbolic definition; equal structures share one object.
 
     The key holds the variant: a vehicle without compliance joints has the same equations in
     ``full`` and ``compliant``, and each model still reports the variant it was asked for.
+    A vehicle with the same data and tyre files as one built before in this process (a second
+    command in one process, a study asking again) reuses its definition without building
+    (``own_tyres``: the tyres are the vehicle's own, :attr:`Vehicle.tyres`).
     """
+    same = (variant, vehicle.architecture, repr(vehicle.data),
+            tuple((t.path, os.stat(t.path).st_mtime_ns) for t in vehicle.tyres.values()))
+    if own_tyres and same in _BUILT:
+        return _BUILT[same]
     definition = build_model(vehicle, variant, tyres)
     key = (definition.variant, hashlib.sha256(definition.f.serialize().encode()).hexdigest())
-    return _DEFINITIONS.setdefault(key, definition)
+    definition = _DEFINITIONS.setdefault(key, definition)
+    if own_tyres:
+        _BUILT[same] = definition
+    return definition
 
 
 class BodyData(NamedTuple):
@@ -69,7 +81,7 @@ class Model:
         """Build the model of a loaded ``vehicle`` in ``variant`` ('full' | 'simplified')."""
         self.vehicle = vehicle
         self.tyres = tyres or load_vehicle_tyres(vehicle)
-        self.definition = _definition(vehicle, variant, self.tyres)
+        self.definition = _definition(vehicle, variant, self.tyres, own_tyres=not tyres)
         definition = self.definition
         self.variant = definition.variant
         self.architecture = definition.architecture

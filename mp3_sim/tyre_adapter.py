@@ -4,14 +4,12 @@
 
 Wheels of a Meijaard-format (Whipple) bicycle are thin, rigid and do not slip; they have no
 tyre file (the non-slipping wheel is a model option, not a tyre). Every other vehicle names a
-tyre file per wheel, loaded with :func:`mp3_sim.tyre.load_tyre` (with the vehicle's tyre
-coefficient overrides, :func:`mp3_sim.tyre.overrides.load_tyre_with`). The contact geometry is
-:func:`mp3_sim.tyre.toroidal_contact`.
+tyre file per wheel, resolved once by the vehicle loader (``Vehicle.tyres``,
+:mod:`mp3_sim.vehicle_params.tyres`: file, kind, overrides and the loaded model). The
+contact geometry is :func:`mp3_sim.tyre.toroidal_contact`.
 """
 
 from mp3_sim.errors import InputError
-from mp3_sim.tyre.overrides import load_tyre_with
-from mp3_sim.vehicle_params.ranges import TYRE_OVERRIDES
 
 # Default gain of the non-slip dampers (N s/m): the Meijaard eigenvalues are reached with an
 # error O(1/gain) (docs/numerics.md): measured max |dlambda| 5.6e-3, 5.6e-4, 5.5e-5 at gains
@@ -46,16 +44,10 @@ def load_vehicle_tyres(vehicle):
         return {'rear': NoSlipWheel(vehicle.get('rear_wheel.radius')),
                 'front': NoSlipWheel(vehicle.get('front_wheel.radius')),
                 'noslip_gain': NOSLIP_GAIN}
-    out = {}
-    for which in ('rear', 'front'):
-        name = vehicle.get(f'{which}_wheel.tyre')
-        overrides = vehicle.get(f'{which}_wheel.{TYRE_OVERRIDES}', None)   # SCHEMA.md, Ranges
-        try:
-            out[which] = load_tyre_with(name, overrides)
-        except InputError:
-            raise
-        except (OSError, KeyError) as exc:
-            raise InputError(f'{which}_wheel.tyre: cannot load tyre {name!r} ({exc})',
-                             vehicle.path)
-    return out
+    resolved = vehicle.tyres      # resolved once by the loader (WheelTyre: file, kind, ...)
+    missing = [w for w in ('rear', 'front') if w not in resolved]
+    if missing:
+        raise InputError(f'{missing[0]}_wheel.tyre: no tyre file (only a Meijaard-format '
+                         'bicycle has non-slipping wheels)', vehicle.path)
+    return {which: resolved[which].model for which in ('rear', 'front')}
 

@@ -30,8 +30,11 @@ from mp3_sim.tyre.magic_formula import MagicFormulaTyre
 from mp3_sim.tyre.mfmc import MFMCTyre
 from mp3_sim.tyre.tir import read_tir
 
-__all__ = ['load_tyre', 'resolve_tyre_path', 'tyre_dir', 'list_tyres', 'TyreModel',
-           'MagicFormulaTyre', 'MFMCTyre', 'LinearTyre', 'toroidal_contact']
+__all__ = ['load_tyre', 'resolve_tyre_path', 'tyre_dir', 'tyre_kind', 'list_tyres', 'TyreModel',
+           'MagicFormulaTyre', 'MFMCTyre', 'LinearTyre', 'toroidal_contact', 'TYRE_KINDS']
+
+#: The kinds of tyre file, as :func:`tyre_kind` names them.
+TYRE_KINDS = ('tir', 'linear', 'mfmc')
 
 _EXTENSIONS = ('.tir', '.yaml', '.yml')
 
@@ -71,29 +74,47 @@ def _yaml_format(head):
     return None
 
 
+def tyre_kind(path: str) -> str:
+    """Return the kind of the tyre file ``path``: 'tir', 'linear' or 'mfmc' (the one detector).
+
+    A ``.tir`` file, or a file of another extension than ``.yaml``/``.yml`` holding a TNO
+    ``[MODEL]`` or ``[MDI_HEADER]`` section, is 'tir' (Magic Formula 5.2/6.x); a YAML file
+    with ``format: mp3_stability/linear/1`` is 'linear'; any other YAML file is 'mfmc'.
+
+    Examples
+    --------
+    >>> tyre_kind(resolve_tyre_path('sharp1971_front'))
+    'linear'
+    """
+    if path.lower().endswith('.tir'):
+        return 'tir'
+    with open(path, encoding='utf-8', errors='replace') as fh:
+        head = fh.read()
+    if not path.lower().endswith(('.yaml', '.yml')) and (
+            '[MODEL]' in head.upper() or '[MDI_HEADER]' in head.upper()):
+        return 'tir'
+    return 'linear' if _yaml_format(head) == LINEAR_FORMAT else 'mfmc'
+
+
 def load_tyre(path_or_name, side=None):
     """Load a tyre file and return its :class:`TyreModel`.
 
-    ``path_or_name`` is a path, or a bare name resolved in ``config/tyres/``. ``.tir`` files
-    give a :class:`MagicFormulaTyre` (FITTYP 5.2/6.1/6.2), YAML files an :class:`MFMCTyre`
-    or, with ``format: mp3_stability/linear/1``, a :class:`LinearTyre`.
+    ``path_or_name`` is a path, or a bare name resolved in ``config/tyres/``. The kind
+    (:func:`tyre_kind`) decides the model: 'tir' a :class:`MagicFormulaTyre` (FITTYP
+    5.2/6.1/6.2), 'mfmc' an :class:`MFMCTyre`, 'linear' (``format: mp3_stability/linear/1``)
+    a :class:`LinearTyre`.
     ``side`` ('left'/'right') mounts the tyre on that side; it is mirrored when the file's
     TYRESIDE is the other one. Bad files raise :class:`mp3_sim.errors.InputError`.
     """
     path = resolve_tyre_path(path_or_name)
     name = os.path.splitext(os.path.basename(path))[0]
-    if path.endswith('.tir'):
+    kind = tyre_kind(path)
+    if kind == 'tir':
         tyre = MagicFormulaTyre(read_tir(path), name=name)
+    elif kind == 'linear':
+        tyre = LinearTyre.from_file(path, name=name)
     else:
-        with open(path, encoding='utf-8', errors='replace') as fh:
-            head = fh.read()
-        if not path.endswith(('.yaml', '.yml')) and (
-                '[MODEL]' in head.upper() or '[MDI_HEADER]' in head.upper()):
-            tyre = MagicFormulaTyre(read_tir(path), name=name)
-        elif _yaml_format(head) == LINEAR_FORMAT:
-            tyre = LinearTyre.from_file(path, name=name)
-        else:
-            tyre = MFMCTyre.from_file(path, name=name)
+        tyre = MFMCTyre.from_file(path, name=name)
     if side is not None:
         tyre.mirror(side)
     return tyre

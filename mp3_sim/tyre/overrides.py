@@ -12,13 +12,13 @@ builds a tyre with some of them replaced (:func:`load_tyre_with`), without chang
 
 import copy
 import functools
+import math
 import os
 
 from mp3_sim.errors import InputError
 from mp3_sim.parameter_ranges import file_ranges, section_file_ranges
 from mp3_sim.parameter_ranges import tyre_unit as parameter_tyre_unit
-from mp3_sim.tyre import MagicFormulaTyre, MFMCTyre, load_tyre, resolve_tyre_path
-from mp3_sim.tyre.linear import FORMAT as LINEAR_FORMAT
+from mp3_sim.tyre import MagicFormulaTyre, MFMCTyre, load_tyre, resolve_tyre_path, tyre_kind
 from mp3_sim.tyre.linear import KEYS as LINEAR_KEYS
 from mp3_sim.tyre.linear import LinearTyre, read_linear
 from mp3_sim.tyre.mfmc import read_mfmc
@@ -26,7 +26,7 @@ from mp3_sim.tyre.tir import read_tir
 from mp3_sim.yaml_io import load_yaml_file
 
 __all__ = ['tyre_coefficients', 'tyre_ranges', 'tyre_sources', 'tyre_unit', 'load_tyre_with',
-           'is_tir', 'raw_yaml']
+           'check_tyre_override', 'is_tir', 'raw_yaml']
 
 # Coefficients that must stay > 0 (the readers refuse them otherwise).
 _POSITIVE = ('unloaded_radius', 'fz0', 'UNLOADED_RADIUS', 'FNOMIN', 'cornering_stiffness',
@@ -34,14 +34,29 @@ _POSITIVE = ('unloaded_radius', 'fz0', 'UNLOADED_RADIUS', 'FNOMIN', 'cornering_s
 
 
 def is_tir(path):
-    """Tell whether a tyre file is a ``.tir`` (TNO) file rather than a YAML tyre file."""
-    return str(path).lower().endswith('.tir')
+    """Tell whether a tyre file is a TNO (``.tir``) file rather than a YAML tyre file."""
+    return _kind(str(path)) == 'tir'
 
 
 def _kind(path):
-    if is_tir(path):
-        return 'tir'
-    return 'linear' if _raw(path).get('format') == LINEAR_FORMAT else 'mfmc'
+    return tyre_kind(path)
+
+
+def check_tyre_override(name, key, value):
+    """Return ``value`` as the float a tyre coefficient override may take (the one check).
+
+    ``key`` must be a file key of tyre ``name`` (:func:`tyre_coefficients`); the value must be
+    finite, and > 0 for the radius, the nominal load and the stiffnesses and relaxation lengths
+    the readers require positive. Raises InputError naming the key otherwise.
+    """
+    path = resolve_tyre_path(name)
+    if key not in tyre_coefficients(name):
+        raise InputError(f"tyre '{name}' has no coefficient {key}", where=path)
+    v = float(value)
+    if not math.isfinite(v) or (key.rsplit('.', 1)[-1] in _POSITIVE and not v > 0.0):
+        accepted = '> 0' if key.rsplit('.', 1)[-1] in _POSITIVE else 'a finite number'
+        raise InputError(f'{key} = {v:g} out of range, accepted {accepted}', where=path)
+    return v
 
 
 def tyre_coefficients(name):
@@ -123,12 +138,7 @@ def load_tyre_with(name, overrides, side=None):
     if not overrides:
         return load_tyre(name, side=side)
     path = resolve_tyre_path(name)
-    known = tyre_coefficients(name)
-    for key, v in overrides.items():
-        if key not in known:
-            raise InputError(f"tyre '{name}' has no coefficient {key}", where=path)
-        if key.rsplit('.', 1)[-1] in _POSITIVE and not v > 0.0:
-            raise InputError(f'{key} = {v:g} out of range, accepted > 0', where=path)
+    overrides = {key: check_tyre_override(name, key, v) for key, v in overrides.items()}
     tyre_name = os.path.splitext(os.path.basename(path))[0]
     kind = _kind(path)
     if kind == 'tir':

@@ -66,4 +66,7 @@ def load_vehicle(name_or_path, overrides=None):
     validate(data, arch, path)
     check_file_ranges(raw, data, path)      # a nominal outside its range is refused (SCHEMA.md)
     vehicle = Vehicle(data['name'], arch, path, data, sources)
-    return vehicle.with_overrides(overrides) if overrides else vehicle
+    if overrides:
+        return vehicle.with_overrides(overrides)
+    vehicle.tyres    # each tyre resolved once, here (file, kind, overrides, model)
+    return vehicle

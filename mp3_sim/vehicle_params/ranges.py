@@ -21,8 +21,8 @@ from mp3_sim.errors import InputError
 from mp3_sim.parameter_ranges import (POINT_AXES, RATE_SCALE, WHEELS, Parameter,
                                       ParameterRange, file_ranges, vehicle_unit)
 from mp3_sim.tyre import resolve_tyre_path
-from mp3_sim.tyre.overrides import (raw_yaml, tyre_coefficients, tyre_ranges, tyre_sources,
-                                    tyre_unit)
+from mp3_sim.tyre.overrides import (check_tyre_override, raw_yaml, tyre_coefficients,
+                                    tyre_ranges, tyre_sources, tyre_unit)
 
 #: Key under a wheel holding its tyre-coefficient overrides ``{file key: value}``.
 TYRE_OVERRIDES = 'tyre_overrides'
@@ -59,7 +59,10 @@ def override_current(data, dotted):
         if name is None:
             raise KeyError(dotted)
         done = data[wheel].get(TYRE_OVERRIDES, {})
-        return 'tyre', done[key] if key in done else tyre_coefficients(name)[key]
+        if key in done:
+            return 'tyre', done[key]
+        check_tyre_override(name, key, tyre_coefficients(name).get(key, 0.0))  # names a bad key
+        return 'tyre', tyre_coefficients(name)[key]
     if '.' not in dotted:
         raise KeyError(dotted)
     parent, last = dotted.rsplit('.', 1)
@@ -75,7 +78,8 @@ def apply_override(data, sources, dotted, kind, new, note):
     """Write ``new`` (a float) for a key of :func:`override_current`'s ``kind`` into the trees."""
     if kind == 'tyre':
         wheel, key = split_tyre_key(dotted)
-        for tree, value in ((data, float(new)), (sources, note)):
+        new = check_tyre_override(tyre_name(data, wheel), key, new)
+        for tree, value in ((data, new), (sources, note)):
             tree[wheel].setdefault(TYRE_OVERRIDES, {})[key] = value
         return
     parent, last = dotted.rsplit('.', 1)

@@ -14,6 +14,7 @@ from mp3_sim.vehicle_params.collapse import broadcast, number
 from mp3_sim.vehicle_params.ranges import (TYRE_OVERRIDES, apply_override, override_current,
                                            vehicle_parameter_ranges)
 from mp3_sim.vehicle_params.schema import inertia_matrix, validate, wheel_inertia, wheel_radius
+from mp3_sim.vehicle_params.tyres import resolve_tyres
 
 #: Override aliases (``--set steering_damping=2x``) -> dotted keys of the schema.
 ALIASES = {
@@ -50,6 +51,20 @@ class Vehicle:
         self.path = path
         self.data = data
         self.sources = sources
+        self._tyres = None
+
+    @property
+    def tyres(self):
+        """Each wheel's tyre resolved once (:class:`~mp3_sim.vehicle_params.tyres.WheelTyre`).
+
+        ``{'rear': ..., 'front': ...}``: file, kind, overrides and the loaded tyre model, the
+        value the models use; empty for the Whipple bicycle's non-slipping wheels.
+        :func:`load_vehicle` and :meth:`with_overrides` resolve them (a bad tyre or override
+        fails there).
+        """
+        if self._tyres is None:
+            self._tyres = resolve_tyres(self.data, self.path)
+        return self._tyres
 
     def __repr__(self):
         """Show name, architecture and file."""
@@ -136,7 +151,9 @@ class Vehicle:
                  else broadcast(new, f'override: {key}={raw} (file value {old})'))
         where = f'{self.path} (with overrides)'
         validate(data, self.architecture, where)
-        return Vehicle(self.name, self.architecture, self.path, data, sources)
+        vehicle = Vehicle(self.name, self.architecture, self.path, data, sources)
+        vehicle.tyres    # resolved here: a bad tyre or coefficient fails at the override
+        return vehicle
 
     # --- derived quantities ------------------------------------------------------------------
     def wheel_radius(self, which):
