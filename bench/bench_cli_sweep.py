@@ -4,22 +4,27 @@
 
 In one process: ``mp3_analysis.cli.main(['eigen', 'mp3', '--model', 'full', '--speeds',
 '0.5:50:0.5'])`` (load, trim, Jacobian, eigenvalues, branches, names, CSV to a null stream), the
-compiled default, after one warm-up run that compiles or loads the cache; and the closed-form
+compiled default, after one warm-up run that compiles or loads the cache and builds the model
+(a second command in one process reuses the model definition); and the closed-form
 eigenvalues of the Meijaard et al. 2007 benchmark bicycle at 100 speeds (matrices rebuilt at
-each speed, bench.meijaard). Issue 22 asks for a ratio of at most 20.
+each speed, bench.meijaard), measured in turns with the sweeps so that both see the same load.
+Issue 22 asks for a ratio of at most 20.
 """
 
 import contextlib
 import io
 import os
+import statistics
+import time
 
 import numpy as np
 
-from bench import meijaard
-from bench.harness import measure, report
+from bench import harness, meijaard
+from bench.harness import report
 from mp3_analysis.cli import main
 
 ARGS = ['eigen', 'mp3', '--model', 'full', '--speeds', '0.5:50:0.5']
+UNIT_CALLS = 10     # closed-form sweeps per unit measurement
 
 
 def sweep(extra=()):
@@ -29,15 +34,28 @@ def sweep(extra=()):
         return main(ARGS + list(extra))
 
 
+def _interleaved(sweep_once, unit_once, repeat):
+    """Median seconds of a CLI sweep and of the unit, measured in turns (the same load)."""
+    sweeps, units = [], []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        sweep_once()
+        sweeps.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        for _ in range(UNIT_CALLS):
+            unit_once()
+        units.append((time.perf_counter() - t0) / UNIT_CALLS)
+    return statistics.median(sweeps), statistics.median(units)
+
+
 def run(args):
     p = meijaard.parameters()
     grid = np.linspace(0.5, 10.0, 100)
-    unit, spread, _ = measure(lambda: meijaard.eigenvalues(grid, p, per_speed=True),
-                              repeat=args.repeat)
-    report('Meijaard closed form, 100 speeds (per speed)', unit, spread)
+    repeat = 1 if harness.QUICK else max(5, args.repeat)
     for label, extra in (('compiled default', ()), ('--no-compile', ('--no-compile',))):
-        assert sweep(extra) == 0       # warm-up: compile or load the cache
-        med, spread, _ = measure(lambda: sweep(extra), repeat=max(3, args.repeat // 2),
-                                 min_time=0.0)
-        report(f'CLI eigen mp3 --model full, 100 speeds ({label})', med, spread,
-               extra=f'{med / unit:.1f}x Meijaard')
+        assert sweep(extra) == 0       # warm-up: compile or load the cache, build the model
+        med, unit = _interleaved(lambda: sweep(extra),
+                                 lambda: meijaard.eigenvalues(grid, p, per_speed=True), repeat)
+        report(f'CLI eigen mp3 --model full, 100 speeds ({label})', med,
+               extra=f'{med / unit:.1f}x Meijaard (per speed, {1e3 * unit:.1f} ms, '
+                     'measured in turns)')

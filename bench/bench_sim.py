@@ -1,8 +1,10 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""Full 14-DOF three-wheeler: per-call cost of f and its Jacobian, and the RK4 real-time factor.
+"""Full 14-DOF three-wheeler: per-call cost of f and its Jacobian, RK4 and Radau real-time factors.
 
-The first run compiles (cold compile time printed); later runs hit the cache.
+The first run compiles (cold compile time printed); later runs hit the cache. The Radau lines
+run ``simulate(method='radau')`` (the same run loop and stop rules as RK4) for 0.2 s from a
+roll-rate kick off the 10 m/s trim, the model compiled, against RK4 on the same run.
 """
 
 import time
@@ -13,10 +15,34 @@ from bench.harness import measure, report
 from mp3_sim.trim import straight
 from mp3_sim.integrators import Layout, RK4
 from mp3_sim.model import Model
+from mp3_sim.simulate import simulate
 from mp3_sim.vehicle_params import load_vehicle
 
 
 def run(args):
+    _per_call(args)
+    _methods(args)
+
+
+def _methods(args):
+    """RK4 against Radau through simulate(): 0.2 s from a kicked trim, compiled model."""
+    for name, variant in (('mp3', 'full'), ('scooter_2w', 'simplified')):
+        model = Model(load_vehicle(name), variant, compiled=True)
+        trim = straight(model, 10.0)
+        x0 = trim.x.copy()
+        x0[model.index('phi_dot')] += 0.05
+        for method in ('rk4', 'radau'):
+            def once():
+                res = simulate(model, 0.2, x0=x0, inputs=tuple(trim.u), method=method,
+                               compiled=True, record_every=10)
+                assert res.ok(), res.reason
+            once()      # compiles or loads the RK4 loop
+            med, spread, _ = measure(once, repeat=max(1, args.repeat // 2), min_time=0.0)
+            report(f'{name} {variant}: simulate 0.2 s, {method} (compiled)', med, spread,
+                   extra=f'real-time factor {0.2 / med:.2f}')
+
+
+def _per_call(args):
     vehicle = load_vehicle('mp3')
     for compiled in (False, True):
         label = 'compiled C' if compiled else 'virtual machine'
