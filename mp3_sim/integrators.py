@@ -128,7 +128,7 @@ class RK4:
     ``compiled``: as :class:`mp3_sim.model.Model` (True: C, cached by structure).
     """
 
-    def __init__(self, model, chunk=100, compiled=False):
+    def __init__(self, model, *, chunk=100, compiled=False):
         """Build the step and the chunked loop (``mapaccum``) for ``model``."""
         self.model = model
         self.layout = Layout(model)
@@ -180,7 +180,7 @@ class Radau:
         Tolerances of scipy's step control.
     """
 
-    def __init__(self, model, chunk=100, rtol=1e-8, atol=1e-10):
+    def __init__(self, model, *, chunk=100, rtol=1e-8, atol=1e-10):
         """Keep the model and the tolerances (nothing to build: the model's Jacobian is used)."""
         self.model = model
         self.layout = Layout(model)

@@ -77,7 +77,7 @@ class Model:
     numbers, slower; no compiler needed), 'auto' compiles when a compiler exists.
     """
 
-    def __init__(self, vehicle, variant='full', compiled='auto', tyres=None):
+    def __init__(self, vehicle, variant='full', *, compiled='auto', tyres=None):
         """Build the model of a loaded ``vehicle`` in ``variant`` ('full' | 'simplified')."""
         self.vehicle = vehicle
         self.tyres = tyres or load_vehicle_tyres(vehicle)

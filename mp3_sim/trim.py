@@ -200,13 +200,13 @@ def _newton(eq, y, tol, max_iter, blocks=None):
                       False, max_iter)
 
 
-def newton(model, speed, radius, x, z, u, tol=1e-9, max_iter=40):
+def newton(model, speed, radius, x, z, u, *, tol=1e-9, max_iter=40):
     """Newton on the steady-state equations from (x, z, u); return a TrimResult."""
     y = np.concatenate([x, z, u]).astype(float)
     return _newton(_Equations(model, speed, radius), y, tol, max_iter)
 
 
-def newton_from(near, speed, radius, x, z, u, tol=1e-9, max_iter=40):
+def newton_from(near, speed, radius, x, z, u, *, tol=1e-9, max_iter=40):
     """Newton from (x, z, u) that starts with the Jacobian of the steady state ``near``.
 
     Along a sweep the previous steady state's Jacobian (evaluated once for its
@@ -270,7 +270,7 @@ def initial_guess(model, speed):
     return x, z, np.zeros(2)
 
 
-def straight(model, speed, start=None):
+def straight(model, speed, *, start=None):
     """Steady straight running at ``speed`` (m/s)."""
     x, z, u = start if start is not None else initial_guess(model, speed)
     x = x.copy()
@@ -278,7 +278,7 @@ def straight(model, speed, start=None):
     return newton(model, speed, math.inf, x, z, u)
 
 
-def sweep(model, speeds, radius=math.inf, progress=None):
+def sweep(model, speeds, radius=math.inf, *, progress=None):
     """Steady states at each speed (list of TrimResult), by continuation.
 
     Straight running (radius inf) continues in speed. A turn first continues in yaw rate from
