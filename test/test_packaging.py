@@ -35,6 +35,9 @@ ROSDEP_KEYS = {
     'pandas': 'python3-pandas',
     'pyarrow': 'python3-pyarrow',
 }
+#: Optional libraries: imported inside the one function that needs them, behind an ImportError
+#: that says what to install; never a dependency (package.xml, requirements.txt).
+OPTIONAL = {'control': 'mp3_sim/state_space.py (Linearization.to_statespace)'}
 ROS_PACKAGES = {'rclpy', 'rcl_interfaces', 'builtin_interfaces', 'std_msgs', 'sensor_msgs',
                 'geometry_msgs', 'nav_msgs', 'std_srvs', 'rosgraph_msgs', 'diagnostic_msgs',
                 'ament_index_python', 'visualization_msgs', 'tf2_msgs'}
@@ -73,10 +76,24 @@ def test_every_third_party_import_is_declared():
     imports = _third_party_imports()
     assert {'casadi', 'numpy', 'scipy', 'mcap', 'yaml', 'rclpy'} <= set(imports)
     for mod, where in sorted(imports.items()):
+        if mod in OPTIONAL:
+            assert where == OPTIONAL[mod].split(' ')[0], (mod, where)
+            continue
         assert mod in ROSDEP_KEYS or mod in ROS_PACKAGES, \
             f'{where} imports {mod}: add it to package.xml and to ROSDEP_KEYS / ROS_PACKAGES'
         key = ROSDEP_KEYS.get(mod, mod)
         assert key in depends, f'{where} imports {mod}: package.xml lacks <exec_depend>{key}'
+
+
+def test_optional_libraries_are_not_dependencies_nor_module_level_imports():
+    for mod, where in OPTIONAL.items():
+        path = os.path.join(REPO, where.split(' ')[0])
+        with open(path, encoding='utf-8') as fh:
+            tree = ast.parse(fh.read(), path)
+        top = [a.name for node in tree.body if isinstance(node, ast.Import) for a in node.names]
+        assert mod not in top, f'{where}: {mod} imported at module level'
+        with open(os.path.join(REPO, 'requirements.txt'), encoding='utf-8') as fh:
+            assert not any(line.split('=')[0].strip() == mod for line in fh), mod
 
 
 def test_declared_keys_named_in_the_issue_and_test_depend():
