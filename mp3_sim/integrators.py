@@ -122,6 +122,18 @@ def rk4_function(model, name='rk4_step'):
                        ['X', 'u', 'p', 'dt', 'diss'], ['X_next', 'residual'])
 
 
+def _rk4_functions(model, chunk, compiled):
+    """(step, loop of ``chunk`` steps) of ``model``: CasADi functions, compiled if asked."""
+    step = rk4_function(model)
+    # mapaccum: X is accumulated, u is mapped (one per step), p, dt, diss broadcast.
+    loop = step.mapaccum('rk4_chunk', chunk, [0], [0])
+    if compiled:
+        lib = compile_functions(f'mp3_sim_{model.name}_{chunk}', [step, loop],
+                                flags=LOOP_FLAGS)
+        return lib[step.name()], lib[loop.name()]
+    return step, loop
+
+
 class RK4:
     """Fixed-step RK4 with the loop inside CasADi, in chunks of ``chunk`` steps.
 
@@ -133,15 +145,14 @@ class RK4:
         self.model = model
         self.layout = Layout(model)
         self.chunk = int(chunk)
-        step = rk4_function(model)
-        # mapaccum: X is accumulated, u is mapped (one per step), p, dt, diss broadcast.
-        loop = step.mapaccum('rk4_chunk', self.chunk, [0], [0])
-        self.step = step
-        self.loop = loop
-        if compiled:
-            lib = compile_functions(f'mp3_sim_{model.name}_{self.chunk}', [step, loop],
-                                    flags=LOOP_FLAGS)
-            self.step, self.loop = lib[step.name()], lib[loop.name()]
+        # Built once per structure, chunk and compile mode: the functions belong to the
+        # definition (as Model.functions), which every Model of the same structure shares; a
+        # second run of simulate() neither forms the graph nor hashes it for the cache again.
+        cache = model.definition.numeric_functions
+        key = ('rk4', self.chunk, bool(compiled))
+        if key not in cache:
+            cache[key] = _rk4_functions(model, self.chunk, compiled)
+        self.step, self.loop = cache[key]
 
     def run_chunk(self, augmented, u_steps, dt, diss=1.0):
         """Advance ``chunk`` steps; return (states after each step (size x chunk), residuals)."""
