@@ -16,6 +16,7 @@ an input vector, so overrides never recompile.
 """
 
 import hashlib
+import os
 import threading
 from typing import NamedTuple
 
@@ -27,17 +28,35 @@ from mp3_sim.buffered import BufferedFunction
 from mp3_sim.codegen import compile_functions, compiler
 from mp3_sim.errors import InputError
 from mp3_sim.spring import spring_energy
+from mp3_sim.state_space import Linearization
 from mp3_sim.tyre_adapter import load_vehicle_tyres
-from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, build_model
+from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, VARIANTS, build_model
 
-_DEFINITIONS = {}
+__all__ = ['BodyData', 'Model', 'VARIANTS']
+
+_DEFINITIONS = {}     # (variant, hash of f) -> definition: one per structure
+_BUILT = {}           # (variant, vehicle data, tyre file versions) -> definition
 
 
-def _definition(vehicle, variant, tyres):
-    """Build (or reuse) the symbolic definition; equal structures share one object."""
+def _definition(vehicle, variant, tyres, own_tyres):
+    """Build (or reuse) the symbolic definition; equal structures share one object.
+
+    The key holds the variant: a vehicle without compliance joints has the same equations in
+    ``full`` and ``compliant``, and each model still reports the variant it was asked for.
+    A vehicle with the same data and tyre files as one built before in this process (a second
+    command in one process, a study asking again) reuses its definition without building
+    (``own_tyres``: the tyres are the vehicle's own, :attr:`Vehicle.tyres`).
+    """
+    same = (variant, vehicle.architecture, repr(vehicle.data),
+            tuple((t.path, os.stat(t.path).st_mtime_ns) for t in vehicle.tyres.values()))
+    if own_tyres and same in _BUILT:
+        return _BUILT[same]
     definition = build_model(vehicle, variant, tyres)
-    key = hashlib.sha256(definition.f.serialize().encode()).hexdigest()
-    return _DEFINITIONS.setdefault(key, definition)
+    key = (definition.variant, hashlib.sha256(definition.f.serialize().encode()).hexdigest())
+    definition = _DEFINITIONS.setdefault(key, definition)
+    if own_tyres:
+        _BUILT[same] = definition
+    return definition
 
 
 class BodyData(NamedTuple):
@@ -58,11 +77,11 @@ class Model:
     numbers, slower; no compiler needed), 'auto' compiles when a compiler exists.
     """
 
-    def __init__(self, vehicle, variant='full', compiled='auto', tyres=None):
+    def __init__(self, vehicle, variant='full', *, compiled='auto', tyres=None):
         """Build the model of a loaded ``vehicle`` in ``variant`` ('full' | 'simplified')."""
         self.vehicle = vehicle
         self.tyres = tyres or load_vehicle_tyres(vehicle)
-        self.definition = _definition(vehicle, variant, self.tyres)
+        self.definition = _definition(vehicle, variant, self.tyres, own_tyres=not tyres)
         definition = self.definition
         self.variant = definition.variant
         self.architecture = definition.architecture
@@ -82,6 +101,20 @@ class Model:
         self._fun = None
         self._buffers = threading.local()     # per thread: name -> BufferedFunction
         self._total_weight = None
+
+    def __repr__(self):
+        """Vehicle, variant, sizes and how it evaluates.
+
+        Examples
+        --------
+        >>> from mp3_sim.vehicle_params import load_vehicle
+        >>> Model(load_vehicle('mp3'), 'full', compiled=False)
+        Model('mp3', 'full': 14 coordinates, 28 states, 0 loads, 2 inputs, virtual machine)
+        """
+        how = {True: 'compiled', False: 'virtual machine', 'auto': 'compiled if possible'}
+        return (f'Model({self.vehicle.name!r}, {self.variant!r}: '
+                f'{len(self.definition.coords_full)} coordinates, {self.nx} states, {self.nz} '
+                f'loads, {self.nu} inputs, {how.get(self._want_compiled, self._want_compiled)})')
 
     # ---- compiled functions --------------------------------------------------------
     @property
@@ -201,7 +234,7 @@ class Model:
         return self.solve_z(x, z, u, diss) if z is None else np.asarray(z, float)
 
     def linearize(self, x, z=None, u=(0.0, 0.0), diss=1.0):
-        """Return the exact state matrix A and input matrix B at (x, z, u).
+        """Return the exact state matrix A and input matrix B at (x, z, u), with their names.
 
         Rigid contacts: the algebraic loads are eliminated by the implicit-function theorem,
         A = f_x - f_z g_z^-1 g_x, so A is the Jacobian of the underlying ODE.
@@ -213,13 +246,30 @@ class Model:
 
         Returns
         -------
-        A : numpy.ndarray (nx, nx)
-            d x' / d x (1/s and the units of the state ratios).
-        B : numpy.ndarray (nx, 2)
-            d x' / d u.
+        mp3_sim.state_space.Linearization
+            ``A`` (nx, nx): d x' / d x (1/s and the units of the state ratios); ``B`` (nx, nu):
+            d x' / d u; the state and input names and the operating point. It unpacks as the
+            pair: ``A, B = model.linearize(x)``.
+
+        Examples
+        --------
+        >>> from mp3_sim.trim import straight
+        >>> from mp3_sim.vehicle_params import load_vehicle
+        >>> model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+        >>> trim = straight(model, 10.0)
+        >>> lin = model.linearize(trim.x, trim.z, trim.u)
+        >>> A, B = lin
+        >>> A.shape == (model.nx, model.nx) and lin.input_names == model.input_names
+        True
         """
         z = self._z(x, z, u, diss)
-        return self.eliminate_loads(self.jacobians(x, z, u, diss))
+        return self.linearization(self.eliminate_loads(self.jacobians(x, z, u, diss)), x, z,
+                                  u, diss)
+
+    def linearization(self, pair, x, z=None, u=(0.0, 0.0), diss=1.0):
+        """Return an (A, B) pair at (x, z, u) as a :class:`~mp3_sim.state_space.Linearization`."""
+        return Linearization(pair[0], pair[1], self.state_names, self.input_names, x, z,
+                             self.full_input(u), diss)
 
     def eliminate_loads(self, jacobians):
         """State and input matrices (A, B) from the DAE Jacobians of :meth:`jacobians`.
@@ -267,7 +317,7 @@ class Model:
         for name, val in out.items():
             if name.startswith('stroke'):
                 e += self._spring_energy(name.split('.', 1)[1], float(val))
-        if self.variant == 'full':
+        if self.variant != 'simplified':    # compliant radial tyres
             for i, lab in enumerate(self.definition.tyre_labels):
                 which = 'rear' if lab == 'rear' else 'front'
                 k = float(self.tyres[which].radial_stiffness)

@@ -34,6 +34,13 @@ class TrimResult:
         self.iterations = iterations
         self._jacobians = None
 
+    def __repr__(self):
+        """Speed, radius, roll, steer, and whether it converged."""
+        return (f'TrimResult({self.model.name}, {self.speed:g} m/s, R = {self.radius:g} m: '
+                f'roll {self.value("phi"):.4g} rad, steer {self.value("delta"):.4g} rad, '
+                f'{"converged" if self.converged else "not converged"}, '
+                f'residual {self.residual:.3g})')
+
     def jacobians(self):
         """Return the model's DAE Jacobians here (:meth:`Model.jacobians`), evaluated once."""
         if self._jacobians is None:
@@ -41,8 +48,9 @@ class TrimResult:
         return self._jacobians
 
     def linearize(self):
-        """Return (A, B) here, as :meth:`Model.linearize` gives them (cached Jacobians)."""
-        return self.model.eliminate_loads(self.jacobians())
+        """Return the linearization here, as :meth:`Model.linearize` (cached Jacobians)."""
+        return self.model.linearization(self.model.eliminate_loads(self.jacobians()), self.x,
+                                        self.z, self.u)
 
     def value(self, name):
         """Return a state by name, or 0.0 when the model has no such state."""
@@ -213,13 +221,13 @@ def _newton(eq, y, tol, max_iter, blocks=None):
                       False, max_iter)
 
 
-def newton(model, speed, radius, x, z, u, tol=1e-9, max_iter=40):
+def newton(model, speed, radius, x, z, u, *, tol=1e-9, max_iter=40):
     """Newton on the steady-state equations from (x, z, u); return a TrimResult."""
     y = np.concatenate([x, z, u]).astype(float)
     return _newton(_Equations(model, speed, radius), y, tol, max_iter)
 
 
-def newton_from(near, speed, radius, x, z, u, tol=1e-9, max_iter=40):
+def newton_from(near, speed, radius, x, z, u, *, tol=1e-9, max_iter=40):
     """Newton from (x, z, u) that starts with the Jacobian of the steady state ``near``.
 
     Along a sweep the previous steady state's Jacobian (evaluated once for its
@@ -283,7 +291,7 @@ def initial_guess(model, speed):
     return x, z, np.zeros(2)
 
 
-def straight(model, speed, start=None):
+def straight(model, speed, *, start=None):
     """Steady straight running at ``speed`` (m/s)."""
     x, z, u = start if start is not None else initial_guess(model, speed)
     x = x.copy()
@@ -291,7 +299,7 @@ def straight(model, speed, start=None):
     return newton(model, speed, math.inf, x, z, u)
 
 
-def sweep(model, speeds, radius=math.inf, progress=None):
+def sweep(model, speeds, radius=math.inf, *, progress=None):
     """Steady states at each speed (list of TrimResult), by continuation.
 
     Straight running (radius inf) continues in speed. A turn first continues in yaw rate from

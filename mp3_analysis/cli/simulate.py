@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from mp3_analysis.cli.common import load_model
+from mp3_analysis.cli.common import add_compile_arg, add_model_arg, compile_mode, load_model
 from mp3_analysis.recording.mcap_log import McapLogger
 from mp3_analysis.recording.visual import stamp as _stamp, VisualRecorder
 from mp3_driver.manoeuvre import load
@@ -32,7 +32,7 @@ def register(sub):
     """Add the `simulate` parser."""
     p = sub.add_parser('simulate', help='time simulation under rider input (CSV or MCAP)')
     p.add_argument('vehicle', help='shipped vehicle name or a YAML path')
-    p.add_argument('--model', default='full', choices=('full', 'simplified'))
+    add_model_arg(p, 'full')
     p.add_argument('--duration', type=float, required=True, help='s')
     p.add_argument('--speed', type=float, default=10.0, help='initial speed, m/s (default 10)')
     p.add_argument('--input', default=None, help='manoeuvre file (YAML or CSV), added to trim')
@@ -41,6 +41,7 @@ def register(sub):
     p.add_argument('--every', type=int, default=10, help='record every N steps (default 10)')
     p.add_argument('--out', default=None, help='FILE.csv or FILE.mcap (default: CSV on stdout)')
     p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE')
+    add_compile_arg(p)
     p.set_defaults(func=run)
 
 
@@ -70,7 +71,8 @@ def run(args):
         def inputs(t):
             return tuple(base)
     res = simulate(model, args.duration, x0=trim.x, inputs=inputs, dt=args.dt,
-                   method=args.method, record_every=args.every)
+                   method=args.method, record_every=args.every,
+                   compiled=compile_mode(args) == 'auto')
     print(f'simulate: {res.status} at t = {res.t_stop:.3f} s {res.reason}'.rstrip(),
           file=sys.stderr)
     if args.out and args.out.endswith('.mcap'):

@@ -6,6 +6,7 @@ The pages that need packages above the study (validation, robustness) are assemb
 ``mp3_analysis.study`` imports none of them (docs/architecture.md: no package cycles).
 """
 
+from mp3_analysis.cli.common import add_compile_arg, compile_mode
 from mp3_analysis.study import run_study
 from mp3_analysis.validation import sharp1971
 
@@ -32,10 +33,11 @@ def register(sub):
     p.add_argument('--out', default='results', help='output folder (default results/)')
     p.add_argument('--quick', action='store_true', help='coarse speed grids (for tests)')
     p.add_argument('--no-full', action='store_true', help='skip the full 14-DOF figures')
+    add_compile_arg(p)
     p.set_defaults(func=run)
 
 
 def run(args):
     """Run the study with every extra page; exit code 0."""
-    run_study(args.out, args.quick, not args.no_full, pages=PAGES)
+    run_study(args.out, args.quick, not args.no_full, pages=PAGES, compiled=compile_mode(args))
     return 0

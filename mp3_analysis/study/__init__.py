@@ -9,8 +9,10 @@
   steering damping doubled (Figs. 8-9), and in steady turns at R = 100 m (Figs. 10-11) and
   R = 13 m (Figs. 12-13), all with the simplified models, as the paper, drawn per mode;
 * root loci (real against imaginary part, speed as colour) of every case;
-* the same figures with the full 14-DOF models (the paper's announced future work), and
-  phasor diagrams of the weave and wobble mode shapes;
+* the same figures with the paper's full 14-DOF models (``full``: rigid frame, rider fixed;
+  the paper's announced future work), and phasor diagrams of the weave and wobble mode
+  shapes; every figure's title and caption name its variant and each vehicle's degrees of
+  freedom (:meth:`Study.label`);
 
 and writes PNG figures, a CSV file behind every figure, a Markdown and an HTML report (figures
 inline) whose table checks each of the paper's conclusions with our numbers
@@ -76,15 +78,17 @@ def _full_figures(st):
     figures.mode_shapes(st, 20.0, 'full')
 
 
-def run_study(out_dir='results', quick=False, full=True, log=None, pages=()):
+def run_study(out_dir='results', quick=False, full=True, log=None, pages=(),
+              compiled='auto'):
     """Run the whole study into ``out_dir``; return the list of checks (claims rows).
 
-    ``pages``: extra report pages, callables ``page(study) -> (title, markdown)``.
+    ``pages``: extra report pages, callables ``page(study) -> (title, markdown)``;
+    ``compiled``: as :class:`mp3_sim.model.Model` (default: C where a compiler exists).
     """
     import matplotlib
     matplotlib.use('Agg')
     t0 = time.perf_counter()
-    st = Study(out_dir, quick=quick, log=log)
+    st = Study(out_dir, quick=quick, log=log, compiled=compiled)
     _paper_figures(st)
     if full:
         _full_figures(st)
