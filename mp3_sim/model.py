@@ -15,7 +15,6 @@ Functions are compiled to C once per structure and cached (docs/numerics.md); th
 an input vector, so overrides never recompile.
 """
 
-import hashlib
 import threading
 from typing import NamedTuple
 
@@ -28,16 +27,28 @@ from mp3_sim.codegen import compile_functions, compiler
 from mp3_sim.errors import InputError
 from mp3_sim.spring import spring_energy
 from mp3_sim.tyre_adapter import load_vehicle_tyres
-from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, build_model
+from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, build_model, structure_key
 
 _DEFINITIONS = {}
 
 
+_DEFINITIONS_LOCK = threading.Lock()
+
+
 def _definition(vehicle, variant, tyres):
-    """Build (or reuse) the symbolic definition; equal structures share one object."""
-    definition = build_model(vehicle, variant, tyres)
-    key = hashlib.sha256(definition.f.serialize().encode()).hexdigest()
-    return _DEFINITIONS.setdefault(key, definition)
+    """Return the symbolic definition of the structure; built only for a new structure.
+
+    The key (:func:`mp3_sim.vehicle_model.structure_key`) is computed from the vehicle's layout
+    and tyre kinds without building, so a new parameter set of a known structure costs no
+    symbolic work and no compile: its numbers go into p (:meth:`Params.values`).
+    """
+    key = structure_key(vehicle, variant, tyres)
+    definition = _DEFINITIONS.get(key)
+    if definition is None:
+        definition = build_model(vehicle, variant, tyres)
+        with _DEFINITIONS_LOCK:
+            definition = _DEFINITIONS.setdefault(key, definition)
+    return definition
 
 
 class BodyData(NamedTuple):

@@ -60,6 +60,8 @@ def vehicle_unit(key):
     """Return the SI unit of a vehicle key (``main_body.com.x`` -> ``m``)."""
     parts = key.split('.')
     last = parts[-1]
+    if last in ('mass_share', 'inertia_share') or 'com_offset' in parts:
+        return '-'      # shares of the rider; the offset in the rider's radii of gyration
     if parts[-2:-1] == ['engine_spin'] and last == 'inertia':
         return 'kg m^2'
     if last == 'stiffness' and parts[0] in ('frame_twist', 'rear_twist', 'rider_lean'):

@@ -25,7 +25,8 @@ from mp3_sim.vehicle_params.ranges import vehicle_parameters
 RANGED = ('mp3', 'scooter_2w', 'sport_2004')
 # Ranged scalars per vehicle file, as shipped (config/vehicles/CHANGES.md).
 # (+ the compliance joints of issue 13: 15 for mp3 and scooter_2w, 8 for sport_2004)
-FILE_COUNTS = {'mp3': 111, 'scooter_2w': 88, 'sport_2004': 70}
+# (issue 19: the upper body's mass, mass centre and inertia, 7 ranges, became 4 shares)
+FILE_COUNTS = {'mp3': 108, 'scooter_2w': 85, 'sport_2004': 70}
 # Parameters that carry no range of their own: the abscissa and values of a spring table (the
 # table is ranged by its rate_scale) and the MF-MC reader's default low-speed blending speed.
 UNRANGED_SUFFIXES = ('spring.stroke', 'spring.force', 'low_speed.v_low')

@@ -13,6 +13,7 @@ import threading
 
 from mp3_analysis.cli_common import parse_speeds
 from mp3_analysis.robustness.space import METHODS
+from mp3_sim.codegen import compiler
 from mp3_sim.errors import InputError
 
 # Dask, SALib, pyarrow and the models load when the study runs (inside the functions below),
@@ -41,9 +42,13 @@ def register(sub):
     p.add_argument('--parameters', default='',
                    help='comma list of parameters to sample (default: every ranged one)')
     p.add_argument('--model', default='simplified', choices=('simplified', 'full'))
-    p.add_argument('--compiled', action='store_true',
-                   help='workers use the compiled models from the cache $MP3_STABILITY_CACHE '
-                        '(faster; default: the CasADi virtual machine, as the study)')
+    machine = p.add_mutually_exclusive_group()
+    machine.add_argument('--compiled', action='store_true',
+                         help='workers use the compiled models from the cache '
+                              '$MP3_STABILITY_CACHE (the default when a C compiler exists: '
+                              'about 4x faster per sample, compiled once per structure)')
+    machine.add_argument('--vm', action='store_true',
+                         help='the CasADi virtual machine instead (no compiler needed)')
     p.add_argument('--speeds', default=DEFAULT_STRAIGHT,
                    help="straight-running speeds 'a:b:step' or a list, m/s (default 1:50:0.5)")
     p.add_argument('--turn-points', type=int, default=40,
@@ -68,7 +73,7 @@ def options(args):
     grid = Grid(tuple(parse_speeds(args.speeds)), args.turn_points)
     return Options(out=args.out, vehicles=vehicles, samples=args.samples, method=args.method,
                    seed=args.seed, parameters=names, model=args.model, grid=grid,
-                   compiled=args.compiled,
+                   compiled=args.compiled or (not args.vm and compiler() is not None),
                    workers=args.workers, scheduler=args.scheduler, resume=args.resume,
                    timeout=args.connect_timeout, dashboard=args.dashboard,
                    progress=not args.no_progress)

@@ -46,6 +46,8 @@ Every number is either bare or a mapping ``{value: x, estimate: "why"}`` /
 ``{value: x, source: "where"}``; estimates are therefore machine-visible.
 """
 
+import copy
+import functools
 import math
 
 import yaml
@@ -125,16 +127,24 @@ def read_tyre_document(path, fmt, kind):
     """
     try:
         with open(path, encoding='utf-8') as fh:
-            doc = yaml.safe_load(fh)
+            text = fh.read()
     except OSError as exc:
         raise InputError(f'cannot read tyre file: {exc.strerror}', str(path)) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, 'problem_mark', None)
-        where = f'{path}:{mark.line + 1}' if mark else str(path)
-        raise InputError(f'malformed YAML ({getattr(exc, "problem", exc)})', where) from None
+    doc = copy.deepcopy(_parse_tyre_yaml(str(path), text))
     if not isinstance(doc, dict) or doc.get('format') != fmt:
         raise InputError(f"not {kind} tyre file: expected 'format: {fmt}'", str(path))
     return doc
+
+
+@functools.lru_cache(maxsize=32)
+def _parse_tyre_yaml(path, text):
+    """Parse a tyre file's text, cached per content: a study loads each tyre per sample."""
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, 'problem_mark', None)
+        where = f'{path}:{mark.line + 1}' if mark else path
+        raise InputError(f'malformed YAML ({getattr(exc, "problem", exc)})', where) from None
 
 
 def write_mfmc(doc, path=None):

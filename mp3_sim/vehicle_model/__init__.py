@@ -66,7 +66,8 @@ from mp3_sim.vehicle_model.definition import BodyInfo, ModelDefinition, ModelSym
 from mp3_sim.vehicle_model.forces import CONTACT_EPS, smooth_pos
 from mp3_sim.vehicle_model.kinematics import IGNORABLE, NAMES_2W, NAMES_3W
 from mp3_sim.vehicle_model.parameters import Params
+from mp3_sim.vehicle_model.structure import structure_key
 
 __all__ = ['AssembledSystem', 'BodyInfo', 'CONTACT_EPS', 'IGNORABLE', 'ModelDefinition',
            'ModelSymbols', 'NAMES_2W', 'NAMES_3W', 'Params', 'assemble_system', 'build_model',
-           'model_definition', 'smooth_pos']
+           'model_definition', 'smooth_pos', 'structure_key']

@@ -113,12 +113,15 @@ def rider_lower_body(rider, upper):
 
 
 def _place_row(system, kin, reader, row):
-    section = reader.section(row.section, y=kin.frame_y.get(row.frame, 0.0),
-                             com_key=row.com_key)
+    y = kin.frame_y.get(row.frame, 0.0)
+    if row.name == 'rider_upper':
+        section = reader.upper_body(reader.section('rider', y), row.section, y)
+    else:
+        section = reader.section(row.section, y=y, com_key=row.com_key)
     if section is None:
         return []
     if row.name == 'rider' and kin.split_rider:
-        section = rider_lower_body(section, reader.section('rider_lean.upper_body'))
+        section = rider_lower_body(section, reader.upper_body(section, 'rider_lean.upper_body'))
     frame = kin.frames[row.frame]
     body = system.add_body(Body(row.name, section.mass, frame.point(section.com), frame.rot,
                                 section.inertia, omega=frame.omega))

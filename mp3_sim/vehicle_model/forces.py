@@ -123,6 +123,8 @@ def add_tyre_forces(system, reader, placed, tyres, rigid, noslip):
     result.loads = (ca.SX.sym('z', len(wheels)) if rigid and not noslip else ca.SX(0, 1))
     result.slip_states = ca.SX.sym('s', 0 if noslip else 2 * len(wheels))
     slip_rates = []
+    if not noslip:     # coefficients as parameters: one symbolic copy per tyre model
+        tyres = {which: reader.symbolic_tyre(which, tyres[which]) for which in ('rear', 'front')}
     for i, item in enumerate(wheels):
         contact = _contact(system, item)
         result.penetrations.append(contact.penetration)

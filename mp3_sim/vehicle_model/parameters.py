@@ -7,6 +7,7 @@ library serves every parameter set of the same structure: each entry is a named 
 with a getter that reads its number from a :class:`~mp3_sim.vehicle_params.Vehicle`.
 """
 
+import copy
 from typing import NamedTuple
 
 import casadi as ca
@@ -15,6 +16,7 @@ import numpy as np
 from mp3_sim.dotted import require
 from mp3_sim.multibody import inertia_tensor
 from mp3_sim.spring import pchip_slopes
+from mp3_sim.vehicle_model.structure import SYMBOLIC_TYRES
 
 
 class Params:
@@ -133,6 +135,51 @@ class ParamReader:
         mass = self.params.key(f'{key}.mass')
         com = self.point(f'{key}.{com_key}', y) if self.has(f'{key}.{com_key}') else None
         return BodySection(mass, com, self.inertia(f'{key}.inertia'))
+
+    def upper_body(self, rider, key, y=0.0):
+        """Return the :class:`BodySection` of the rider's leaning part at ``key``.
+
+        Either given outright (``mass``, ``com``, ``inertia``) or as shares of ``rider`` (a
+        :class:`BodySection`; SCHEMA.md, "Compliance joints"): mass ``mass_share`` s times the
+        rider's m; mass centre the rider's plus ``com_offset`` times the rider's radius of
+        gyration sqrt((ixx + iyy + izz) / m); inertia ``inertia_share`` k times what the
+        rider's inertia leaves after the two parts' parallel-axis terms,
+        k (I - s m / (1 - s) S(d)), S(d) = |d|^2 1 - d d^T, d the upper body's offset. The rest
+        of the rider then has (1 - k) times the same tensor: both parts are physical whenever
+        I - P is, and under a rider mass or inertia scale they keep their proportions.
+        """
+        if not self.has(f'{key}.mass_share'):
+            return self.section(key, y)
+        share = self.params.key(f'{key}.mass_share')
+        inertia = rider.inertia
+        gyration = ca.sqrt((inertia[0, 0] + inertia[1, 1] + inertia[2, 2]) / rider.mass)
+        offset = self.point(f'{key}.com_offset')
+        d = gyration * ca.vertcat(offset[0], 0, offset[2])
+        parallel = share * rider.mass / (1 - share) * (ca.dot(d, d) * ca.SX.eye(3) - d @ d.T)
+        k = self.params.key(f'{key}.inertia_share')
+        return BodySection(share * rider.mass, rider.com + d, k * (inertia - parallel))
+
+    def symbolic_tyre(self, which, tyre):
+        """Return ``tyre`` with its coefficients as parameter symbols (same formulas).
+
+        A copy of an MF-MC or linear tyre (:data:`.structure.SYMBOLIC_TYRES`) whose coefficient
+        table and nominal load are symbols ``tyre_<which>.file.<coefficient>`` read from the
+        vehicle's own tyres, so a tyre coefficient is a number like any other; other tyre
+        kinds are returned unchanged (their coefficients stay constants of the structure).
+        """
+        table = next((attr for cls, attr in SYMBOLIC_TYRES.items() if type(tyre) is cls), None)
+        if table is None:
+            return tyre
+        symbolic = copy.copy(tyre)
+
+        def getter(key):
+            return lambda vehicle, tyres: float(getattr(tyres[which], table)[key])
+        setattr(symbolic, table, {
+            key: (self.params.add(f'tyre_{which}.file.{key}', getter(key))
+                  if isinstance(value, float) else value)
+            for key, value in getattr(tyre, table).items()})
+        symbolic.fz_nominal = self.tyre(which, 'fz_nominal')
+        return symbolic
 
     def tyre(self, which, attr):
         """Return the symbol of tyre attribute ``attr`` of the ``'rear'``/``'front'`` tyre."""

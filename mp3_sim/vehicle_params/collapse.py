@@ -6,7 +6,10 @@
 strings) and the source strings (``None`` for plain-string entries).
 """
 
+import copy
+import functools
 import math
+import os
 
 import yaml
 
@@ -14,12 +17,22 @@ from mp3_sim.errors import InputError
 
 
 def read_yaml(path):
-    """Return the top-level mapping of the YAML file ``path`` (InputError naming the line)."""
+    """Return the top-level mapping of the YAML file ``path`` (InputError naming the line).
+
+    A private copy of a parse cached per file version (path, modification time, size): a
+    study loads the same vehicle file for every sample, and parsing it dominated the load.
+    """
     try:
+        stat = os.stat(path)
         with open(path, encoding='utf-8') as fh:
             text = fh.read()
     except OSError as exc:
         raise InputError(f'cannot read the file ({exc.strerror})', where=path) from None
+    return copy.deepcopy(_parse_yaml(path, text, stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=32)
+def _parse_yaml(path, text, _mtime, _size):
     try:
         raw = yaml.safe_load(text)
     except yaml.YAMLError as exc:

@@ -163,26 +163,60 @@ def _compliance(d, path):
         _num(d, f'{joint}.damping', path, lo=0.0, lo_open=False, unit=' N m s/rad')
     if contains(d, 'rider_lean.upper_body') and lookup(d, 'rider.mass') > 0.0:
         # (riderless: the model ignores the lean joint)
-        upper = _body(d, 'rider_lean.upper_body', path)
-        rider = lookup(d, 'rider.mass')
-        if not upper < rider:
-            raise InputError(f'rider_lean.upper_body.mass = {upper:g} must be below '
-                             f'rider.mass = {rider:g} kg (it is a part of the rider)',
-                             where=path)
+        if contains(d, 'rider_lean.upper_body.mass_share'):
+            _upper_body_shares(d, path)
+        else:
+            upper = _body(d, 'rider_lean.upper_body', path)
+            rider = lookup(d, 'rider.mass')
+            if not upper < rider:
+                raise InputError(f'rider_lean.upper_body.mass = {upper:g} must be below '
+                                 f'rider.mass = {rider:g} kg (it is a part of the rider)',
+                                 where=path)
         _rider_remainder(d, path)
+
+
+def _upper_body_shares(d, path):
+    """Check the share form of ``rider_lean.upper_body`` (SCHEMA.md, "Compliance joints")."""
+    key = 'rider_lean.upper_body'
+    _num(d, f'{key}.mass_share', path, lo=0.0, hi=1.0, unit=' (share of rider.mass)')
+    _point(d, f'{key}.com_offset', path, above_ground=False)
+    _num(d, f'{key}.inertia_share', path, lo=0.0, hi=1.0, unit=' (share, -)')
+
+
+def _point3(point):
+    return np.array([point[0], 0.0, point[1]], float)
+
+
+def _steiner(mass, offset):
+    """Parallel-axis term m (|d|^2 1 - d d^T) (kg m^2) of a mass at offset d (3,)."""
+    return mass * (offset @ offset * np.eye(3) - np.outer(offset, offset))
+
+
+def rider_parts(d):
+    """Return (mass, com (3,), inertia (3, 3)) of the rider and of its upper body (leaning).
+
+    The upper body is given outright or as shares of the rider (SCHEMA.md): the numbers the
+    model builds symbolically (:meth:`mp3_sim.vehicle_model.parameters.ParamReader.upper_body`).
+    """
+    m = float(lookup(d, 'rider.mass'))
+    c = _point3(lookup(d, 'rider.com'))
+    inertia = inertia_matrix(lookup(d, 'rider.inertia'))
+    key = 'rider_lean.upper_body'
+    if not contains(d, f'{key}.mass_share'):
+        return (m, c, inertia), (float(lookup(d, f'{key}.mass')),
+                                 _point3(lookup(d, f'{key}.com')),
+                                 inertia_matrix(lookup(d, f'{key}.inertia')))
+    share = float(lookup(d, f'{key}.mass_share'))
+    offset = math.sqrt(float(np.trace(inertia)) / m) * _point3(lookup(d, f'{key}.com_offset'))
+    rest = inertia - _steiner(share * m / (1.0 - share), offset)
+    return (m, c, inertia), (share * m, c + offset,
+                             float(lookup(d, f'{key}.inertia_share')) * rest)
 
 
 def _rider_remainder(d, path):
     """Refuse an upper body that leaves the rest of the rider a non-physical inertia."""
-    def part(key):
-        com = np.array(lookup(d, f'{key}.com'), float)
-        return (float(lookup(d, f'{key}.mass')), np.array([com[0], 0.0, com[1]]),
-                inertia_matrix(lookup(d, f'{key}.inertia')))
-
-    def steiner(mass, offset):
-        return mass * (offset @ offset * np.eye(3) - np.outer(offset, offset))
-    m, c, inertia = part('rider')
-    mu, cu, iu = part('rider_lean.upper_body')
+    steiner = _steiner
+    (m, c, inertia), (mu, cu, iu) = rider_parts(d)
     ml = m - mu
     cl = (m * c - mu * cu) / ml
     rest = inertia - iu - steiner(mu, cu - c) - steiner(ml, cl - c)
