@@ -192,6 +192,18 @@ def _newton(eq, y, tol, max_iter, blocks=None):
                       False, max_iter)
 
 
+def steady_state_jacobian(result):
+    """Return (d residual / d y, W) of the steady-state equations at a TrimResult.
+
+    y = [x, z, u]; the residual is [f, g / W, r - V/R, |(u, v)| - V] with W the vehicle's
+    weight (N): what the implicit-function theorem needs to move the steady state with a
+    parameter (:mod:`mp3_analysis.sensitivity.exact`).
+    """
+    eq = _Equations(result.model, result.speed, result.radius)
+    y = np.concatenate([result.x, result.z, result.u]).astype(float)
+    return eq.jacobian(y, result.jacobians()), eq.weight
+
+
 def newton(model, speed, radius, x, z, u, tol=1e-9, max_iter=40):
     """Newton on the steady-state equations from (x, z, u); return a TrimResult."""
     y = np.concatenate([x, z, u]).astype(float)
