@@ -385,3 +385,27 @@ def test_a_used_folder_needs_resume(reference, capsys):
     assert _run('--workers', '1', '--out', reference) == 2
     assert '--resume' in capsys.readouterr().err
     assert sorted(os.listdir(reference)) == before
+
+
+def test_full_space_groups_and_incomplete_blocks():
+    """Families as Sobol groups (y = 2 x1 + x2 + 0 z: groups a, b), a failed block dropped."""
+    a = _FakeVehicle('mp3', [PR('a.x1', 0.5, 0, 1, '', ''), PR('a.x2', 0.5, 0, 1, '', ''),
+                             PR('b.z', 0.5, 0, 1, '', '')])
+    params = space.build_space([a])
+    assert [space.family(p) for p in params] == ['a', 'a', 'b']
+    assert sampling.use_groups('auto', 'sobol', 1000, params * 10)
+    assert not sampling.use_groups('auto', 'sobol', 1000, params)
+    assert not sampling.use_groups('auto', 'lhs', 10, params)
+    m = sampling.sample_matrix('sobol', params, 512 * 4, seed=1, groups=True)
+    assert m.shape == (512 * 4, 3)                     # N (G + 2), G = 2 families
+    rows = [{'sample': i, 'status': 'ok', 'v_y': 2 * x1 + x2, 'a.x1': x1, 'a.x2': x2,
+             'b.z': z} for i, (x1, x2, z) in enumerate(m)]
+    rows[5]['status'] = 'failed'                       # drops the second block (rows 4-7)
+    groups = [space.family(p) for p in params]
+    table, skipped = summary.sobol_indices(rows, params, ['v_y'], groups=groups)
+    assert skipped == {'v_y': '1 of 512 blocks dropped'}
+    got = {r['parameter']: r for r in table}
+    assert got['a']['ST'] == pytest.approx(1.0, abs=0.05)
+    assert got['b']['ST'] == pytest.approx(0.0, abs=0.02)
+    ranked = summary.deciding_parameters(rows, params, ['v_y'], top=2)
+    assert [r['parameter'] for r in ranked] == ['a.x1', 'a.x2']

@@ -42,6 +42,10 @@ def register(sub):
     p.add_argument('--parameters', default='',
                    help='comma list of parameters to sample (default: every ranged one)')
     p.add_argument('--model', default='simplified', choices=('simplified', 'full'))
+    p.add_argument('--groups', default='auto', choices=('auto', 'family', 'none'),
+                   help='Sobol factors: one per parameter (none), per vehicle part (family: '
+                        'rider, steering, front_wheel.tyre, ...), or auto = family when the '
+                        'samples give fewer than 32 base samples per parameter')
     machine = p.add_mutually_exclusive_group()
     machine.add_argument('--compiled', action='store_true',
                          help='workers use the compiled models from the cache '
@@ -73,6 +77,7 @@ def options(args):
     grid = Grid(tuple(parse_speeds(args.speeds)), args.turn_points)
     return Options(out=args.out, vehicles=vehicles, samples=args.samples, method=args.method,
                    seed=args.seed, parameters=names, model=args.model, grid=grid,
+                   groups=args.groups,
                    compiled=args.compiled or (not args.vm and compiler() is not None),
                    workers=args.workers, scheduler=args.scheduler, resume=args.resume,
                    timeout=args.connect_timeout, dashboard=args.dashboard,

@@ -15,7 +15,9 @@ from markdown_it import MarkdownIt
 
 from mp3_analysis.robustness import figures, metrics
 from mp3_analysis.robustness.summary import (
+    DECIDING_FIELDS,
     SOBOL_FIELDS,
+    deciding_parameters,
     SUMMARY_FIELDS,
     conclusion_summary,
     sensitivity_outputs,
@@ -45,8 +47,11 @@ def write_outputs(out_dir, rows, params, manifest, columns):
     table, skipped = [], {}
     if manifest['method'] == 'sobol':
         table, skipped = sobol_indices(rows, params, sensitivity_outputs(columns),
-                                       seed=manifest['seed'])
+                                       seed=manifest['seed'], groups=manifest.get('groups'))
         write_csv(os.path.join(out_dir, 'sobol.csv'), table, SOBOL_FIELDS)
+    deciding = deciding_parameters(rows, params, [c for c in columns
+                                                  if c.startswith('value_')])
+    write_csv(os.path.join(out_dir, 'deciding.csv'), deciding, DECIDING_FIELDS)
     figs = []
     vehicles = manifest['vehicles']
     for veh in vehicles:
@@ -61,7 +66,7 @@ def write_outputs(out_dir, rows, params, manifest, columns):
     for veh in vehicles:
         figs.append(figures.influence_scatter(rows, params, veh, out_dir, table))
     md = render_markdown(rows, params, manifest, summary, table, skipped,
-                         [f for f in figs if f])
+                         [f for f in figs if f], deciding)
     with open(os.path.join(out_dir, 'report.md'), 'w') as fh:
         fh.write(md)
     html = MarkdownIt('commonmark').enable('table').render(md)
@@ -138,12 +143,23 @@ def _sobol(table, skipped, manifest):
         lines.append(f'| `{out}` | ' + ', '.join(
             f"`{r['parameter']}` {r['ST']:.2f}±{r['ST_conf']:.2f} ({r['S1']:.2f})" for r in rs)
             + ' |')
-    base = manifest['rows'] // (len(manifest['parameters']) + 2)
+    groups = manifest.get('groups')
+    factors = len(set(groups)) if groups else len(manifest['parameters'])
+    if groups:
+        lines += ['', f'The {len(manifest["parameters"])} parameters are sampled as {factors} '
+                  'families (Sobol groups: each index is a family\'s, e.g. `rider`, '
+                  '`mp3:front_wheel.tyre`); the parameters within are ranked below.']
+    base = manifest['rows'] // (factors + 2)
     if base < 128:
         lines += ['', f'With N = {base} base samples the estimates are indicative only (they '
                   'can leave [0, 1]); Sobol indices settle with N of several hundred.']
     never = [k for k, v in skipped.items() if v.startswith('absent in') and
              v.split()[2] == v.split()[4]]
+    dropped = {k: v for k, v in skipped.items() if 'blocks dropped' in v}
+    if dropped:
+        lines += ['', 'Estimated on the complete Saltelli blocks only: ' + '; '.join(
+            f'`{k}` {v}' for k, v in dropped.items()) + '.']
+    skipped = {k: v for k, v in skipped.items() if k not in dropped}
     other = {k: v for k, v in skipped.items() if k not in never}
     if other:
         lines += ['', 'Not estimated (an index needs the output, varying, in every sample): '
@@ -153,10 +169,24 @@ def _sobol(table, skipped, manifest):
     return lines
 
 
-def render_markdown(rows, params, manifest, summary, table, skipped, figs):
+def _deciding(deciding):
+    if not deciding:
+        return []
+    lines = ['', '## The ten parameters that decide each conclusion', '',
+             ('Largest |Spearman rank correlation| of each parameter with the conclusion\'s '
+              'number (its margin) over the successful samples (all in `deciding.csv`).'),
+             '', '| conclusion number | parameters (rank correlation) |', '|---|---|']
+    for out in dict.fromkeys(r['output'] for r in deciding):
+        rs = [r for r in deciding if r['output'] == out]
+        lines.append(f'| `{out}` | ' + ', '.join(
+            f"`{r['parameter']}` {r['spearman']:+.2f}" for r in rs) + ' |')
+    return lines
+
+
+def render_markdown(rows, params, manifest, summary, table, skipped, figs, deciding=()):
     """Return the report as Markdown."""
     lines = _settings(rows, params, manifest) + _conclusions(summary, manifest) \
-        + _sobol(table, skipped, manifest)
+        + _sobol(table, skipped, manifest) + _deciding(list(deciding))
     lines += ['', '## Figures', '']
     for png, caption in figs:
         lines += [f'### {caption}', '', f'![{caption}]({png})', '']

@@ -38,6 +38,7 @@ class Options:
     model: str = 'simplified'
     grid: Grid = field(default_factory=Grid)
     compiled: bool = False
+    groups: str = 'auto'        # Sobol factors: 'auto', 'family' (vehicle parts) or 'none'
     workers: int = None
     scheduler: str = None
     resume: bool = False
@@ -65,8 +66,12 @@ def prepare(opts, ranges=space.vehicle_ranges):
         raise InputError(f'--samples {opts.samples}: need at least 1 sample')
     vehicles = [load_vehicle(name) for name in opts.vehicles]
     params = space.build_space(vehicles, list(opts.parameters) or None, ranges)
-    matrix = sampling.sample_matrix(opts.method, params, opts.samples, opts.seed)
+    if opts.groups not in ('auto', 'family', 'none'):
+        raise InputError(f'--groups {opts.groups}: use auto, family or none')
+    grouped = sampling.use_groups(opts.groups, opts.method, opts.samples, params)
+    matrix = sampling.sample_matrix(opts.method, params, opts.samples, opts.seed, grouped)
     manifest = {'vehicles': list(opts.vehicles), 'model': opts.model,
+                'groups': [space.family(p) for p in params] if grouped else None,
                 'compiled': bool(opts.compiled), 'method': opts.method,
                 'seed': opts.seed, 'rows': int(matrix.shape[0]),
                 'parameters': space.to_json(params),
@@ -124,10 +129,14 @@ def run(opts, ranges=space.vehicle_ranges, log=None):
 
 
 def _announce(log, client, manifest, params, done, requested):
-    base = manifest['rows'] // (len(params) + 2)
+    factors = len(set(manifest['groups'])) if manifest.get('groups') else len(params)
+    base = manifest['rows'] // (factors + 2)
+    if manifest.get('groups'):
+        log(f'note: {len(params)} parameters in {factors} families (Sobol groups: too few '
+            'samples for one index per parameter; --groups none asks for them anyway)')
     if manifest['rows'] != requested:
         log(f"note: Sobol (Saltelli) needs N (D + 2) rows: --samples {requested} -> "
-            f"{manifest['rows']} (N = {base}, D = {len(params)})")
+            f"{manifest['rows']} (N = {base}, D = {factors})")
     if manifest['method'] == 'sobol' and base & (base - 1):
         log(f'note: Sobol base sample {base} is not a power of 2 (rows = N (D + 2) = '
             f"{manifest['rows']}); the indices converge best with N = 2^k")

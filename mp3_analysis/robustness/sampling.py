@@ -14,12 +14,36 @@ import warnings
 import numpy as np
 from SALib.sample import latin, sobol
 
-from mp3_analysis.robustness.space import METHODS, salib_problem
+from mp3_analysis.robustness.space import METHODS, group_count, salib_problem
 from mp3_sim.errors import InputError
 
 
+#: Below this many base samples per factor the runner groups the parameters by family...
+MIN_BASE = 32
+#: ...when there are more parameters than this (a chosen few stay one index each).
+MAX_UNGROUPED = 24
+
+
+def use_groups(mode, method, samples, params):
+    """Decide ``--groups auto|family|none``: Sobol by families when samples are too few.
+
+    With D parameters a Saltelli design needs N (D + 2) rows; a full space (hundreds of
+    parameters) at a thousand rows leaves N of a few, and no index. Families (the vehicle part
+    of each key, :func:`space.family`) make G factors instead, G of order twenty; ``auto``
+    groups only a space of more than :data:`MAX_UNGROUPED` parameters.
+    """
+    if method != 'sobol' or mode == 'none':
+        return False
+    if mode == 'family':
+        return True
+    return len(params) > MAX_UNGROUPED and samples < MIN_BASE * (len(params) + 2)
+
+
 def rows_for(method, samples, n_params):
-    """Return the number of rows for ``--samples`` (Sobol: rounded up to a multiple of D + 2)."""
+    """Return the number of rows for ``--samples`` (Sobol: rounded up to a multiple of D + 2).
+
+    ``n_params`` is the number of Sobol factors (parameters, or families when grouped).
+    """
     if samples < 1:
         raise InputError(f'--samples {samples}: need at least 1 sample')
     if method == 'sobol':
@@ -27,7 +51,7 @@ def rows_for(method, samples, n_params):
     return samples
 
 
-def sample_matrix(method, params, samples, seed):
+def sample_matrix(method, params, samples, seed, groups=False):
     """Return the (rows, D) matrix of parameter values, in the parameters' units.
 
     Parameters
@@ -38,6 +62,8 @@ def sample_matrix(method, params, samples, seed):
     samples : int
         requested rows (Sobol: rounded up to N (D + 2), see :func:`rows_for`).
     seed : int
+    groups : bool
+        Sobol by families (:func:`use_groups`): N (G + 2) rows for G families.
 
     Returns
     -------
@@ -46,10 +72,11 @@ def sample_matrix(method, params, samples, seed):
     """
     if method not in METHODS:
         raise InputError(f"--method {method}: use one of {', '.join(METHODS)}")
-    rows = rows_for(method, samples, len(params))
-    problem = salib_problem(params)
+    factors = group_count(params, groups)
+    rows = rows_for(method, samples, factors)
+    problem = salib_problem(params, groups)
     if method == 'sobol':
-        base = rows // (len(params) + 2)
+        base = rows // (factors + 2)
         with warnings.catch_warnings():
             # SALib warns when N is not a power of 2 (the runner says so once, on one line)
             warnings.simplefilter('ignore')

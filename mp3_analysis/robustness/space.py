@@ -178,10 +178,39 @@ def _select(params, subset):
     return chosen
 
 
-def salib_problem(params):
-    """Return the SALib problem dict (names and bounds) of the parameters."""
-    return {'num_vars': len(params), 'names': [p.name for p in params],
-            'bounds': [[p.low, p.high] for p in params]}
+#: Single keys of the vehicle layout, one family together.
+LAYOUT_KEYS = ('gravity', 'wheelbase', 'track')
+
+
+def family(param):
+    """Return the family (Sobol group) of a parameter: its vehicle part, with its vehicle.
+
+    ``rider.mass`` -> ``rider``; ``mp3:front_wheel.tyre.lateral.pKy1`` -> ``mp3:front_wheel.tyre``;
+    ``scooter_2w:steering.trail`` -> ``scooter_2w:steering``; gravity, wheelbase, track ->
+    ``layout``. A shared parameter's family has no vehicle prefix (it moves both vehicles).
+    """
+    vehicle, _, key = param.name.rpartition(':')
+    if '.tyre.' in key:
+        part = key.split('.tyre.', 1)[0] + '.tyre'
+    elif key in LAYOUT_KEYS:
+        part = 'layout'
+    else:
+        part = key.split('.', 1)[0]
+    return f'{vehicle}:{part}' if vehicle else part
+
+
+def salib_problem(params, groups=False):
+    """Return the SALib problem dict (names and bounds; families as groups when asked)."""
+    problem = {'num_vars': len(params), 'names': [p.name for p in params],
+               'bounds': [[p.low, p.high] for p in params]}
+    if groups:
+        problem['groups'] = [family(p) for p in params]
+    return problem
+
+
+def group_count(params, groups):
+    """Return the number of Sobol factors: families (grouped) or parameters."""
+    return len({family(p) for p in params}) if groups else len(params)
 
 
 def overrides(params, values, vehicle_names):

@@ -63,10 +63,24 @@ def sensitivity_outputs(columns):
     return [c for c in columns if c.startswith(('v_', 'value_', 'holds_'))]
 
 
-def output_matrix(rows, output):
-    """(values in sample order, reason) for one output; values None when not estimable."""
+def output_matrix(rows, output, block=None):
+    """(values in sample order, reason) for one output; values None when not estimable.
+
+    ``block`` (the Saltelli block, factors + 2 rows per base sample): a block with a failed
+    sample or an absent value is dropped whole, which leaves the estimator unbiased with a
+    smaller N (the reason then says how many); without it any gap refuses the output.
+    """
     if not rows:
         return None, 'no sample'
+    bad = [r['status'] != 'ok' or r.get(output) is None for r in rows]
+    note = ''
+    if block and any(bad) and not all(bad) and len(rows) % block == 0:
+        keep = [i for i in range(0, len(rows), block) if not any(bad[i:i + block])]
+        if len(keep) < 2:
+            return None, f'fewer than 2 complete Saltelli blocks of {len(rows) // block}'
+        note = f'{len(rows) // block - len(keep)} of {len(rows) // block} blocks dropped'
+        rows = [r for i in keep for r in rows[i:i + block]]
+        bad = [False] * len(rows)
     vals = [r.get(output) for r in rows]
     failed = sum(r['status'] != 'ok' for r in rows)
     if failed:
@@ -77,10 +91,10 @@ def output_matrix(rows, output):
     y = np.array(vals, dtype=float)
     if np.ptp(y) == 0:
         return None, f'constant ({y[0]:g}) over the samples'
-    return y, ''
+    return y, note
 
 
-def sobol_indices(rows, params, outputs, seed=0):
+def sobol_indices(rows, params, outputs, seed=0, groups=None):
     """Sobol indices of every estimable output.
 
     Parameters
@@ -91,30 +105,70 @@ def sobol_indices(rows, params, outputs, seed=0):
     outputs : list of str
     seed : int
         the study's seed (>= 0); SALib's bootstrap uses seed + 1, so the intervals repeat.
+    groups : list of str, optional
+        the family of each parameter when the design is grouped (run.json ``groups``): the
+        indices are then per family, ``parameter`` holding the family's name.
 
     Returns
     -------
     (list of dict, dict)
-        rows of SOBOL_FIELDS, and {output: reason} for the outputs not estimated.
+        rows of SOBOL_FIELDS, and {output: reason} for the outputs not estimated (or
+        estimated on fewer blocks: the reason says so).
     """
     rows = sorted(rows, key=lambda r: r['sample'])
     problem = {'num_vars': len(params), 'names': [p.name for p in params],
                'bounds': [[p.low, p.high] for p in params]}
+    names = [p.name for p in params]
+    if groups:
+        problem['groups'] = list(groups)
+        names = list(dict.fromkeys(groups))
+    block = len(names) + 2
     table, skipped = [], {}
     for out in outputs:
-        y, why = output_matrix(rows, out)
-        if y is None:
+        y, why = output_matrix(rows, out, block)
+        if why:
             skipped[out] = why
+        if y is None:
             continue
         with np.errstate(all='ignore'):
             # SALib seeds its bootstrap only for a truthy seed: seed 0 would be random
             si = sobol_analyze.analyze(problem, y, calc_second_order=False, conf_level=0.95,
                                        seed=seed + 1)
-        for j, p in enumerate(params):
-            table.append({'output': out, 'parameter': p.name, 'S1': float(si['S1'][j]),
+        for j, name in enumerate(names):
+            table.append({'output': out, 'parameter': name, 'S1': float(si['S1'][j]),
                               'S1_conf': float(si['S1_conf'][j]), 'ST': float(si['ST'][j]),
                               'ST_conf': float(si['ST_conf'][j])})
     return table, skipped
+
+
+DECIDING_FIELDS = ['output', 'rank', 'parameter', 'family', 'spearman', 'samples']
+
+
+def deciding_parameters(rows, params, outputs, top=10):
+    """Return the ``top`` parameters deciding each output: largest |Spearman rank correlation|.
+
+    Over the successful samples where the output exists (every row of any design: each
+    parameter column is spread over its range). Rows of :data:`DECIDING_FIELDS`.
+    """
+    from mp3_analysis.robustness.space import family
+    table = []
+    for out in outputs:
+        pairs = [r for r in rows if r['status'] == 'ok' and r.get(out) is not None]
+        if len(pairs) < 8:
+            continue
+        y = np.array([float(r[out]) for r in pairs])
+        if np.ptp(y) == 0:
+            continue
+        scores = []
+        for p in params:
+            x = np.array([float(r[p.name]) for r in pairs])
+            rho = spearmanr(x, y).statistic if np.ptp(x) > 0 else 0.0
+            scores.append((abs(rho) if math.isfinite(rho) else 0.0, rho, p))
+        scores.sort(key=lambda s: -s[0])
+        for k, (_a, rho, p) in enumerate(scores[:top], 1):
+            table.append({'output': out, 'rank': k, 'parameter': p.name, 'family': family(p),
+                          'spearman': float(rho), 'samples': len(pairs)})
+    return table
 
 
 def most_influential(rows, params, output, sobol_table=None):
@@ -123,7 +177,9 @@ def most_influential(rows, params, output, sobol_table=None):
     The largest total Sobol index ST, else (no indices) the largest |Spearman rank
     correlation| over the successful samples.
     """
-    ranked = [r for r in (sobol_table or []) if r['output'] == output and math.isfinite(r['ST'])]
+    names = {p.name for p in params}      # (a grouped design's indices are per family)
+    ranked = [r for r in (sobol_table or []) if r['output'] == output
+              and math.isfinite(r['ST']) and r['parameter'] in names]
     if ranked:
         return max(ranked, key=lambda r: r['ST'])['parameter']
     pairs = [(r, r.get(output)) for r in rows if r['status'] == 'ok'
