@@ -28,6 +28,8 @@ from mp3_sim.vehicle_params import load_vehicle
 #: Where the critical speeds are computed: (column tag, turn radius in m; inf = straight).
 CONDITIONS = (('straight', math.inf), ('R100', 100.0), ('R13', 13.0))
 MODES = ('capsize', 'weave', 'wobble')
+#: A turn sweep may end early only where its steady state ceases above this share of its top.
+TURN_TAIL = 0.85
 #: The two kinds of crossing: the mode turns unstable / turns stable as speed rises.
 DIRECTIONS = (('unstable', 'destabilising'), ('stable', 'stabilising'))
 #: Vehicles the paper's conclusion checks compare (three-wheeler, two-wheeler).
@@ -74,9 +76,15 @@ class Grid:
 
 
 def critical_columns(vehicles):
-    """Names of the critical-speed columns, e.g. ``v_unstable_wobble_straight_mp3`` (m/s)."""
-    return [f'v_{kind}_{mode}_{where}_{veh}' for veh in vehicles for where, _r in CONDITIONS
-            for mode in MODES for kind, _d in DIRECTIONS]
+    """Names of the critical-speed columns, e.g. ``v_unstable_wobble_straight_mp3`` (m/s).
+
+    Then ``v_top_<where>_<vehicle>`` per turn: the highest speed of that sweep (m/s), below
+    the grid's top where the sample's steady turn ceased near the lean limit.
+    """
+    return ([f'v_{kind}_{mode}_{where}_{veh}' for veh in vehicles for where, _r in CONDITIONS
+             for mode in MODES for kind, _d in DIRECTIONS]
+            + [f'v_top_{where}_{veh}' for veh in vehicles for where, r in CONDITIONS
+               if not math.isinf(r)])
 
 
 def claim_columns(vehicles):
@@ -99,6 +107,7 @@ class _SampleStudy(Study):
         self.variant = variant
         self.grid = grid
         self.compiled = compiled
+        self.turn_tops = {}         # radius -> highest speed of cut turn sweeps (m/s)
 
     def model(self, name, variant, overrides=None):
         # the sample's values first, so a '2x' of the same key scales the sampled value
@@ -110,7 +119,31 @@ class _SampleStudy(Study):
         return self.models[key]
 
     def speeds(self, radius, name='mp3'):
-        return self.grid.speeds(radius, self.gravity(name))
+        speeds = self.grid.speeds(radius, self.gravity(name))
+        top = self.turn_tops.get(radius)
+        return speeds if top is None else [v for v in speeds if v <= top]
+
+    def eigen(self, name, variant, radius, overrides=None):
+        """The sweep; a turn whose steady state ceases at the top of its grid is cut there.
+
+        Near the 40 deg lean limit a sampled vehicle may have no steady turn (too little
+        grip or too much lean for the circle), or the continuation loses it: trims above
+        TURN_TAIL of the grid's top speed then do not converge. Every sweep at that radius is
+        redone on the speeds below the first of them (both vehicles: the comparisons stay
+        paired) and the cut is recorded (``v_top_<where>_<vehicle>``).
+        """
+        sweep = super().eigen(name, variant, radius, overrides)
+        if math.isinf(radius):
+            return sweep
+        bad = [k for k, t in enumerate(sweep.trims) if not t.converged]
+        speeds = sweep.speeds
+        full_top = self.grid.speeds(radius, self.gravity(name))[-1]
+        if bad and bad[0] >= 3 and speeds[bad[0]] >= TURN_TAIL * full_top:
+            self.turn_tops[radius] = float(speeds[bad[0] - 1])
+            for key in [k for k in self.results if k[0] == 'eigen' and k[3] == radius]:
+                del self.results[key]
+            return self.eigen(name, variant, radius, overrides)
+        return sweep
 
 
 class SweepFailure(RuntimeError):
@@ -154,6 +187,8 @@ def evaluate(overrides, variant='simplified', grid=None, compiled=False):
                 for kind, direction in DIRECTIONS:
                     first = [v for v, d in crossings.get(mode, []) if d == direction]
                     out[f'v_{kind}_{mode}_{where}_{veh}'] = first[0] if first else None
+            if not math.isinf(radius):
+                out[f'v_top_{where}_{veh}'] = float(st.eigen(veh, variant, radius).speeds[-1])
     if claim_columns(list(overrides)):
         out.update(_claims(st, variant))
     return out
