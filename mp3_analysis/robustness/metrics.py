@@ -124,7 +124,7 @@ class _SampleStudy(Study):
         return speeds if top is None else [v for v in speeds if v <= top]
 
     def eigen(self, name, variant, radius, overrides=None):
-        """The sweep; a turn whose steady state ceases at the top of its grid is cut there.
+        """Return the sweep; a turn whose steady state ceases near its top speed is cut there.
 
         Near the 40 deg lean limit a sampled vehicle may have no steady turn (too little
         grip or too much lean for the circle), or the continuation loses it: trims above
