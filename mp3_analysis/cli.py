@@ -13,13 +13,14 @@ import sys
 
 from mp3_analysis import (eigen_cli, mcap_cli, params_cli, simulate_cli, study, tyre_cli,
                           urdf_cli, validation_sharp1971)
+from mp3_analysis.calibration import cli as calibrate_cli
 from mp3_analysis.robustness import cli as robustness_cli
 from mp3_analysis.sensitivity import cli as sensitivity_cli
 from mp3_sim.errors import InputError
 
 # Modules providing sub-commands, in the order of `--help`.
 SUBCOMMAND_MODULES = [eigen_cli, simulate_cli, study, mcap_cli, tyre_cli, validation_sharp1971,
-                      params_cli, urdf_cli, robustness_cli, sensitivity_cli]
+                      params_cli, urdf_cli, robustness_cli, sensitivity_cli, calibrate_cli]
 
 
 class _Parser(argparse.ArgumentParser):

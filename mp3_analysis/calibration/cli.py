@@ -1,0 +1,141 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Sub-command `calibrate`: the most plausible pair for which the chosen conclusions hold.
+
+``mp3-stability calibrate --vehicles mp3,scooter_2w --claims C1,...,C9 [--parameters a,b]
+[--starts K] [--workers K | --scheduler ADDRESS] [--max-iter N] --out DIR`` (docs/contracts.md).
+"""
+
+import os
+import sys
+
+import numpy as np
+
+from mp3_analysis.calibration.margins import ALL_CLAIMS, CONSTRAINED
+from mp3_analysis.calibration.problem import VEHICLES, Problem
+from mp3_analysis.calibration.report import margin_text, weave_drivers, write_report
+from mp3_analysis.calibration.solve import binding, solve_from, starts, study_verdict
+from mp3_analysis.calibration.files import write_files
+from mp3_sim.errors import InputError
+
+FRAMING = (
+    'The weave is a lateral-yaw-roll oscillation of the whole vehicle on its tyres, whose '
+    'damping at speed comes mostly from the rear tyre\'s side force lagging the motion. '
+    'In the paper\'s simplified model the compliances (frame twist, rider lean) are locked, '
+    'so their derivatives are zero there; drag, the tyres\' relaxation coefficients (c1-c3) '
+    'and steering damping enter as listed in the table, with their measured sizes.')
+
+
+def explanation(drivers):
+    """Return the physical reading of the weave drivers, from their measured signs and sizes."""
+    if not drivers:
+        return FRAMING
+    stab = [f'`{n}` ({v:+.2f})' for n, v in drivers if v < 0]
+    destab = [f'`{n}` ({v:+.2f})' for n, v in drivers if v > 0]
+    total = sum(abs(v) for _n, v in drivers)
+    return (FRAMING + ' Raising these stabilises the scooter_2w weave at 50 m/s (d Re < 0, '
+            '1/s over the range): ' + (', '.join(stab) or 'none') + '; raising these '
+            'destabilises it: ' + (', '.join(destab) or 'none') + f'. The ten together move '
+            f'Re lambda by at most {total:.2f} 1/s to first order.')
+
+
+def add_parser(sub):
+    """Add the `calibrate` parser."""
+    p = sub.add_parser('calibrate', help="the most plausible pair for which the paper's "
+                                         'conclusions hold (exact gradients, SLSQP)')
+    p.add_argument('--vehicles', default='mp3,scooter_2w',
+                   help='the pair (only mp3,scooter_2w: the claims compare them)')
+    p.add_argument('--claims', default=','.join(ALL_CLAIMS), help='comma list, e.g. C2,C4')
+    p.add_argument('--parameters', default='',
+                   help='columns or keys to move (default every ranged one)')
+    p.add_argument('--starts', type=int, default=1, help='optimiser starts (nominal first)')
+    p.add_argument('--seed', type=int, default=0)
+    p.add_argument('--max-iter', type=int, default=30)
+    where = p.add_mutually_exclusive_group()
+    where.add_argument('--workers', type=int, default=None)
+    where.add_argument('--scheduler', default=None, metavar='ADDRESS')
+    p.add_argument('--out', required=True)
+    p.set_defaults(func=run)
+
+
+register = add_parser
+
+
+def _claims(text):
+    claims = [c.strip() for c in text.split(',') if c.strip()]
+    bad = [c for c in claims if c not in ALL_CLAIMS]
+    if bad or not claims:
+        raise InputError(f"--claims: unknown claim '{bad[0] if bad else text}' (known: "
+                         f"{', '.join(ALL_CLAIMS)})")
+    return claims
+
+
+def _solve_all(problem, count, seed, max_iter, args):
+    points = starts(problem, count, seed)
+    if count > 1 and (args.workers or args.scheduler):
+        from mp3_analysis.robustness import cluster
+        client, local = cluster.open_client(args.workers, args.scheduler, 10.0, ':0')
+        try:
+            futures = client.map(lambda s: solve_from(problem, s, max_iter), points)
+            results = client.gather(futures)
+        finally:
+            client.close()
+            if local is not None:
+                local.close()
+    else:
+        results = [solve_from(problem, s, max_iter) for s in points]
+
+    def badness(r):
+        worst = min(min(r['margins'].values()), 0.0)
+        return (worst < 0, -worst, r['distance'])
+    return min(results, key=badness)
+
+
+def run(args) -> int:
+    """Calibrate, verify with the study's checks, write files and report; exit code."""
+    if tuple(v.strip() for v in args.vehicles.split(',')) != VEHICLES:
+        raise InputError('--vehicles: calibrate compares the pair mp3,scooter_2w')
+    if args.starts < 1:
+        raise InputError(f'--starts {args.starts}: need at least 1')
+    claims = _claims(args.claims)
+    names = [n.strip() for n in args.parameters.split(',') if n.strip()] or None
+    constrained = [c for c in claims if c in CONSTRAINED]
+    problem = Problem(constrained, names)
+    nominal, grads0 = problem.evaluate(problem.u0)
+    best = _solve_all(problem, args.starts, args.seed, args.max_iter, args)
+    verdict, _found = study_verdict(problem, best['u'])
+    nominal_verdict, _f0 = study_verdict(problem, problem.u0)
+    summary = _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdict,
+                       args.starts)
+    os.makedirs(args.out, exist_ok=True)
+    reason = f"moved to meet {', '.join(constrained)} (nearest pair to the nominal)"
+    changes, paths = write_files(problem, best['u'], args.out, reason)
+    drivers = weave_drivers(problem, grads0)
+    summary['explanation'] = explanation(drivers)
+    write_report(args.out, summary | {'files': paths}, changes, drivers)
+    print(f'calibrate: {sum(c["feasible"] == "yes" for c in summary["claims"])} of '
+          f'{len(claims)} claims met; {len(changes)} numbers changed; report in '
+          f'{args.out}/report.md', file=sys.stderr)
+    return 0
+
+
+def _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdict, count):
+    bind = binding(problem, best)
+    rows = []
+    for cid in claims:
+        holds = verdict.get(cid)
+        rows.append({
+            'claim': cid,
+            'nominal': margin_text(nominal, cid) if cid in constrained else
+            f'study: {nominal_verdict.get(cid)}',
+            'result': margin_text(best['margins'], cid) if cid in constrained else '-',
+            'study': {True: 'holds', False: 'does not hold', None: 'not evaluable'}[holds],
+            'feasible': ('yes' if holds else 'no') if cid in constrained else
+            ('holds' if holds else 'not constrained'),
+            'binding': {n: b for n, b in bind.items() if n.split('.')[0] == cid}})
+    return {'constrained': constrained, 'claims': rows, 'variables': len(problem.params),
+            'distance': best['distance'], 'starts': count,
+            'evaluations': problem.evaluations, 'message': best['message'],
+            'u': list(map(float, best['u'])),
+            'margins': best['margins'], 'success': best['success'],
+            'changed': int(np.sum(np.abs(best['u'] - problem.u0) > 1e-6))}

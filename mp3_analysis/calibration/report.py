@@ -1,0 +1,79 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""The calibration's report page (Markdown and HTML) and its JSON summary."""
+
+import json
+import os
+
+import numpy as np
+from markdown_it import MarkdownIt
+
+from mp3_analysis.calibration.margins import MARGINS
+
+
+def weave_drivers(problem, gradients, top=10):
+    """Return the ``top`` range-scaled effects on the scooter_2w weave real part at 50 m/s.
+
+    From the exact gradient of the margin ``C2.unstable_at_50`` (= Re lambda_weave(50 m/s)):
+    (parameter, d Re lambda / du = the change over the whole range, 1/s).
+    """
+    g = gradients.get('C2.unstable_at_50')
+    if g is None:
+        return []
+    order = np.argsort(-np.abs(g))[:top]
+    return [(problem.params[j].name, float(g[j])) for j in order]
+
+
+def _claim_lines(summary):
+    lines = ['| claim | margins at nominal | margins at the result | study check at the result '
+             '| feasible within the ranges | binding bounds (first-order distance past them, '
+             'range units) |', '|---|---|---|---|---|---|']
+    for c in summary['claims']:
+        bind = '; '.join(
+            f"{name}: " + ', '.join(f'`{p}` ({side})' for p, side, _g in info['bounds'][:6])
+            + (f" ({info['past_bounds']:.2f})" if info['past_bounds'] is not None else '')
+            for name, info in c['binding'].items()) or '-'
+        lines.append(f"| {c['claim']} | {c['nominal']} | {c['result']} | {c['study']} | "
+                     f"{c['feasible']} | {bind} |")
+    return lines
+
+
+def write_report(out_dir, summary, changes, drivers):
+    """Write ``calibration.json``, ``report.md`` and ``report.html`` into ``out_dir``."""
+    with open(os.path.join(out_dir, 'calibration.json'), 'w', encoding='utf-8') as fh:
+        json.dump(summary | {'changes': changes, 'weave_drivers': drivers}, fh, indent=1)
+    lines = ['# Calibration to the paper\'s conclusions', '',
+             f"Claims constrained: {', '.join(summary['constrained'])}; variables: "
+             f"{summary['variables']} parameter columns (shared parts of the pair move "
+             'together), range-normalised; plausibility = distance from the nominal pair '
+             f"(result: {summary['distance']:.3f}). Optimiser: SLSQP on exact gradients, "
+             f"{summary['starts']} start(s), {summary['evaluations']} evaluations, "
+             f"message: {summary['message']}.", '']
+    lines += _claim_lines(summary)
+    lines += ['', '## Changed numbers', '']
+    if changes:
+        lines += ['| vehicle | key | old | new | range |', '|---|---|---|---|---|']
+        lines += [f"| {c['vehicle']} | `{c['key']}` | {c['old']:.6g} | {c['new']:.6g} | "
+                  f"{c['low']:.6g}..{c['high']:.6g} |" for c in changes]
+    else:
+        lines += ['None: the nominal pair already meets the constrained claims.']
+    lines += ['', '## What moves the two-wheeler\'s high-speed weave', '',
+              'Range-scaled exact derivatives of the scooter_2w weave real part at 50 m/s '
+              '(1/s over each parameter\'s whole range; positive = destabilising), at the '
+              'nominal pair:', '', '| parameter | d Re / d(range) (1/s) |', '|---|---|']
+    lines += [f'| `{name}` | {value:+.3f} |' for name, value in drivers]
+    lines += ['', summary.get('explanation', '')]
+    md = '\n'.join(lines) + '\n'
+    with open(os.path.join(out_dir, 'report.md'), 'w', encoding='utf-8') as fh:
+        fh.write(md)
+    html = MarkdownIt('commonmark').enable('table').render(md)
+    with open(os.path.join(out_dir, 'report.html'), 'w', encoding='utf-8') as fh:
+        fh.write('<!doctype html><html><head><meta charset="utf-8"><title>calibration'
+                 '</title></head><body>' + html + '</body></html>\n')
+    return os.path.join(out_dir, 'report.md')
+
+
+def margin_text(values, claim):
+    """'name value unit' for the margins of ``claim`` (>= 0 holds)."""
+    return ', '.join(f'{name} {values[name]:+.3g} {unit}'
+                     for name, _fn, unit, _b in MARGINS[claim] if name in values)

@@ -1,0 +1,89 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Find the nearest pair obeying the claims: SLSQP on exact gradients, then the study's verdict.
+
+minimise |u - u0|^2 subject to margin_i(u) >= buffer_i, 0 <= u <= 1 (scipy's SLSQP: a
+sequential quadratic program, gradient-based; the objective's gradient is 2 (u - u0), the
+margins' are exact, :mod:`.problem`). Multi-start: further starts from random points of the
+box (seeded), on Dask when a client is given. The result is judged by the study's own checks
+(:func:`mp3_analysis.robustness.metrics.evaluate` on the study's grid), not by the margins.
+
+Where a claim cannot be met, the report names the bounds that bind (variables at a bound whose
+margin gradient points outward) and, to first order, how far past them (in range units) the
+margin would reach zero: |margin| / |gradient over the binding variables|.
+"""
+
+import numpy as np
+from scipy.optimize import minimize
+
+from mp3_analysis.calibration.margins import MARGINS
+from mp3_analysis.robustness import metrics
+
+BOUND_TOL = 1e-6
+
+
+class _Cached:
+    """One evaluation per point for SLSQP's separate objective/constraint calls."""
+
+    def __init__(self, problem):
+        self.problem, self.u, self.out = problem, None, None
+
+    def __call__(self, u):
+        if self.u is None or not np.array_equal(u, self.u):
+            self.u, self.out = np.array(u, float), self.problem.evaluate(u)
+        return self.out
+
+
+def _constraints(problem, cached):
+    cons = []
+    for cid in problem.claims:
+        for name, _fn, _unit, buffer in MARGINS[cid]:
+            cons.append({'type': 'ineq',
+                         'fun': lambda u, n=name, b=buffer: cached(u)[0][n] - b,
+                         'jac': lambda u, n=name: cached(u)[1][n]})
+    return cons
+
+
+def solve_from(problem, start, max_iter=30):
+    """SLSQP from ``start`` (normalised); return a dict with the point and its margins."""
+    cached = _Cached(problem)
+    res = minimize(lambda u: float(np.sum((u - problem.u0) ** 2)), np.asarray(start, float),
+                   jac=lambda u: 2 * (u - problem.u0), method='SLSQP',
+                   bounds=[(0.0, 1.0)] * len(problem.u0),
+                   constraints=_constraints(problem, cached),
+                   options={'maxiter': max_iter, 'ftol': 1e-6})
+    u = np.clip(res.x, 0.0, 1.0)
+    margins, grads = cached(u)
+    return {'u': u, 'margins': margins, 'gradients': grads, 'success': bool(res.success),
+            'message': str(res.message), 'iterations': int(res.nit),
+            'distance': problem.distance(u)}
+
+
+def binding(problem, result):
+    """Per violated margin: the bounds that bind and the first-order distance past them."""
+    out = {}
+    u = result['u']
+    at_low, at_high = u <= BOUND_TOL, u >= 1 - BOUND_TOL
+    for name, value in result['margins'].items():
+        if value >= 0:
+            continue
+        g = result['gradients'][name]
+        # raising the margin needs u_j to grow where g_j > 0, to shrink where g_j < 0
+        outward = (at_high & (g > 0)) | (at_low & (g < 0))
+        norm = float(np.linalg.norm(g[outward]))
+        out[name] = {'bounds': [(problem.params[j].name, 'high' if at_high[j] else 'low',
+                                 float(g[j])) for j in np.flatnonzero(outward)],
+                     'past_bounds': (-value / norm) if norm > 0 else None}
+    return out
+
+
+def study_verdict(problem, u, variant='simplified'):
+    """Return the study checks C1-C9 at ``u`` (its grid): {claim: holds or None}."""
+    found = metrics.evaluate(problem.overrides(u), variant, metrics.Grid(), compiled=True)
+    return {cid: found.get(f'holds_{cid}') for cid, _c, _n in metrics.CLAIMS}, found
+
+
+def starts(problem, count, seed):
+    """Return the nominal, then ``count - 1`` uniform random points of the box (seeded)."""
+    rng = np.random.default_rng(seed)
+    return [problem.u0] + [rng.random(problem.u0.size) for _ in range(count - 1)]

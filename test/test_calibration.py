@@ -1,0 +1,57 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Calibration (issue 19): margins, their exact gradients, bad input.
+
+The gradient of a margin through the exact eigenvalue sensitivities and the data map is
+checked against a central difference of the margin itself (sweeps redone at u +- h).
+"""
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from mp3_analysis.calibration.margins import MARGINS, margin_partials
+from mp3_analysis.calibration.problem import Problem
+
+
+def test_margin_partials_of_a_minimum():
+    v = np.array([20.0, 30.0, 40.0])
+    s = {('mp3', 'wobble'): np.array([1 + 60j, 1 + 55j, 1 + 70j]),
+         ('scooter_2w', 'wobble'): np.array([1 + 50j, 1 + 52j, 1 + 50j])}
+    fn = MARGINS['C4'][0][1]
+    value, parts = margin_partials(fn, v, s, list(s))
+    assert value == pytest.approx(3 / (2 * math.pi))
+    d_re, d_im = parts[('mp3', 'wobble')]
+    assert d_im == pytest.approx([0, 1 / (2 * math.pi), 0], abs=1e-6)
+    assert d_re == pytest.approx([0, 0, 0], abs=1e-9)
+
+
+def test_margin_gradient_matches_a_difference_of_the_margin():
+    problem = Problem(['C2', 'C4'], ['rear_wheel.tyre.lateral.pKy1', 'steering.trail'])
+    values, grads = problem.evaluate(problem.u0)
+    h = 1e-3
+    for j in range(len(problem.params)):
+        moved = []
+        for s in (1, -1):
+            u = problem.u0.copy()
+            u[j] += s * h
+            moved.append(problem.evaluate(u)[0])
+        for name in ('C2.unstable_at_50', 'C2.stable_at_30'):
+            fd = (moved[0][name] - moved[1][name]) / (2 * h)
+            assert grads[name][j] == pytest.approx(fd, rel=1e-4, abs=1e-7), (name, j)
+
+
+@pytest.mark.parametrize('argv,text', [
+    (['--claims', 'C2,C10'], "unknown claim 'C10'"),
+    (['--claims', 'C2', '--parameters', 'no.such.key'], "unknown parameter 'no.such.key'"),
+    (['--vehicles', 'mp3,sport_2004', '--claims', 'C2'], 'the pair mp3,scooter_2w'),
+])
+def test_bad_input_is_one_line_and_exit_2(argv, text, tmp_path):
+    res = subprocess.run([sys.executable, '-W', 'ignore::UserWarning', '-m', 'mp3_analysis',
+                          'calibrate', *argv, '--out', str(tmp_path / 'c')],
+                         capture_output=True, text=True)
+    assert res.returncode == 2
+    assert len(res.stderr.strip().splitlines()) == 1 and text in res.stderr
