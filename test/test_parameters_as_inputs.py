@@ -100,6 +100,9 @@ def test_structure_changes_change_the_key():
     for v in (riderless, other):
         assert structure_key(v, 'full', load_vehicle_tyres(v)) != structure_key(
             mp3, 'full', load_vehicle_tyres(mp3))
+    # a number that is zero at nominal is still only a number (a product of inertia)
+    tilted = mp3.with_overrides({'four_link.upper_arm.inertia.ixz': 0.001})
+    assert structure_key(tilted, 'simplified', load_vehicle_tyres(tilted)) == key
 
 
 def test_new_parameter_set_is_not_rebuilt(monkeypatch):

@@ -59,7 +59,19 @@ def robustness_page(st):
     return small_robustness.study_page(st)
 
 
-EXTRA_PAGES = [sharp1971_page, robustness_page]
+def sensitivity_page(st):
+    """Report page: exact sensitivities of the paper's critical speeds (tornado figures)."""
+    from mp3_analysis.sensitivity import page
+    return page.study_page(st)
+
+
+def calibration_page(st):
+    """Report page: the quick calibration to the paper's conclusions (not in a quick study)."""
+    from mp3_analysis.calibration import page
+    return page.study_page(st)
+
+
+EXTRA_PAGES = [sharp1971_page, robustness_page, sensitivity_page, calibration_page]
 
 
 def _steering_torque_parts(st, variant):

@@ -8,8 +8,9 @@ compile, only :meth:`Params.values`. Everything else the build reads is *structu
 
 * the architecture and the model variant (a Whipple bicycle is always 'simplified');
 * the vehicle file's layout: every key, the kind of every leaf, the length of every list,
-  every string and flag (tyre names, ``front_suspension.type``, ``frame``), and which numbers
-  are exactly zero (a riderless vehicle, rider mass 0, drops its lean joint);
+  every string and flag (tyre names, ``front_suspension.type``, ``frame``), and the signs the
+  build branches on (:data:`STRUCTURAL_SIGNS`: a riderless vehicle, rider mass 0, drops its
+  lean joint);
 * each tyre's kind and mounting (class, formula, side, mirroring, transient) and its non-numeric
   settings; for a tyre whose coefficients are not parameters (:data:`SYMBOLIC_TYRES`: MF-MC and
   linear YAML tyres are), every coefficient too, so that such a tyre's change is a new structure.
@@ -29,13 +30,16 @@ SYMBOLIC_TYRES = {MFMCTyre: 'p', LinearTyre: 'params'}
 #: Vehicle-data keys that only carry numbers already applied elsewhere (tyre overrides enter
 #: through the tyre; a spring table's rate scale through its forces).
 NUMBERS_ONLY = ('tyre_overrides', 'force_rate_scale')
+#: Numbers whose sign the build branches on (mp3_sim.vehicle_model.kinematics: the lean joint
+#: exists only with a rider, mass > 0); every other number enters only through p.
+STRUCTURAL_SIGNS = ('rider.mass',)
 
 
 def _leaf(value):
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return value
     if isinstance(value, (int, float)):
-        return 'zero' if value == 0 else 'number'
+        return 'number'
     if isinstance(value, (list, tuple)):
         return ['list', len(value), [_leaf(v) for v in value]]
     if isinstance(value, dict):
@@ -95,6 +99,7 @@ def structure_key(vehicle, variant, tyres) -> str:
     """
     if vehicle.architecture == 'whipple':
         variant = 'simplified'
-    doc = [vehicle.architecture, variant, _leaf(vehicle.data),
+    signs = {key: bool(vehicle.get(key, 0.0) > 0) for key in STRUCTURAL_SIGNS}
+    doc = [vehicle.architecture, variant, _leaf(vehicle.data), signs,
            {k: tyre_structure(v) for k, v in sorted(tyres.items())}]
     return hashlib.sha256(json.dumps(doc, sort_keys=True, default=str).encode()).hexdigest()
