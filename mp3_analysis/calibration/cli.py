@@ -138,4 +138,4 @@ def _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdi
             'evaluations': problem.evaluations, 'message': best['message'],
             'u': list(map(float, best['u'])),
             'margins': best['margins'], 'success': best['success'],
-            'changed': int(np.sum(np.abs(best['u'] - problem.u0) > 1e-6))}
+            'changed': int(np.sum(best['u'] != problem.u0))}

@@ -77,7 +77,7 @@ def write_files(problem, u, out_dir, reason):
     """
     os.makedirs(out_dir, exist_ok=True)
     values = problem.values(u)
-    changed = np.abs(np.asarray(u) - problem.u0) > 1e-6
+    changed = np.asarray(u) != problem.u0        # (solve_from resets noise to the nominal)
     raws = {n: yaml.safe_load(open(resolve_vehicle_path(n), encoding='utf-8'))
             for n in problem.base}
     tyres, rows = {}, []

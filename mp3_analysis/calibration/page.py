@@ -1,6 +1,6 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""The study's calibration page: does a plausible pair reproduce all the paper's conclusions?
+"""The study's calibration page: can a plausible pair reproduce all the paper's conclusions.
 
 A quick calibration (`mp3-stability calibrate`) over the parameters the exact sensitivities
 rank first for the weave and wobble (:data:`PARAMETERS`), all claims, into

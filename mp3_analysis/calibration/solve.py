@@ -20,6 +20,8 @@ from mp3_analysis.calibration.margins import MARGINS
 from mp3_analysis.robustness import metrics
 
 BOUND_TOL = 1e-6
+#: A variable that moved less than this (range units) is reset to its nominal.
+SNAP = 1e-4
 
 
 class _Cached:
@@ -53,6 +55,8 @@ def solve_from(problem, start, max_iter=30):
                    constraints=_constraints(problem, cached),
                    options={'maxiter': max_iter, 'ftol': 1e-6})
     u = np.clip(res.x, 0.0, 1.0)
+    # moves below SNAP of a range are the optimiser's noise: those numbers stay as they were
+    u = np.where(np.abs(u - problem.u0) <= SNAP, problem.u0, u)
     margins, grads = cached(u)
     return {'u': u, 'margins': margins, 'gradients': grads, 'success': bool(res.success),
             'message': str(res.message), 'iterations': int(res.nit),
