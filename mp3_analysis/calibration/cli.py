@@ -51,6 +51,8 @@ def add_parser(sub):
     p.add_argument('--starts', type=int, default=1, help='optimiser starts (nominal first)')
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--max-iter', type=int, default=30)
+    p.add_argument('--vm', action='store_true',
+                   help='CasADi virtual machine (default: compiled when a compiler exists)')
     where = p.add_mutually_exclusive_group()
     where.add_argument('--workers', type=int, default=None)
     where.add_argument('--scheduler', default=None, metavar='ADDRESS')
@@ -100,7 +102,8 @@ def run(args) -> int:
     claims = _claims(args.claims)
     names = [n.strip() for n in args.parameters.split(',') if n.strip()] or None
     constrained = [c for c in claims if c in CONSTRAINED]
-    problem = Problem(constrained, names)
+    compiled = False if getattr(args, 'vm', False) else 'auto'
+    problem = Problem(constrained, names, compiled=compiled)
     nominal, grads0 = problem.evaluate(problem.u0)
     best = _solve_all(problem, args.starts, args.seed, args.max_iter, args)
     verdict, _found = study_verdict(problem, best['u'])

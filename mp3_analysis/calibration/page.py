@@ -28,7 +28,8 @@ def study_page(st, max_iter=10):
     out = os.path.join(st.out, 'calibration')
     args = argparse.Namespace(vehicles='mp3,scooter_2w', claims='C1,C2,C3,C4,C5,C6,C7,C8,C9',
                               parameters=','.join(PARAMETERS), starts=1, seed=0,
-                              max_iter=max_iter, workers=None, scheduler=None, out=out)
+                              max_iter=max_iter, workers=None, scheduler=None, out=out,
+                              vm=True)
     cli.run(args)
     with open(os.path.join(out, 'calibration.json'), encoding='utf-8') as fh:
         result = json.load(fh)

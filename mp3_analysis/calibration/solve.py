@@ -18,6 +18,7 @@ from scipy.optimize import minimize
 
 from mp3_analysis.calibration.margins import MARGINS
 from mp3_analysis.robustness import metrics
+from mp3_sim.codegen import compiler
 
 BOUND_TOL = 1e-6
 #: A variable that moved less than this (range units) is reset to its nominal.
@@ -83,7 +84,9 @@ def binding(problem, result):
 
 def study_verdict(problem, u, variant='simplified'):
     """Return the study checks C1-C9 at ``u`` (its grid): {claim: holds or None}."""
-    found = metrics.evaluate(problem.overrides(u), variant, metrics.Grid(), compiled=True)
+    compiled = problem.compiled is True or (problem.compiled == 'auto'
+                                            and compiler() is not None)
+    found = metrics.evaluate(problem.overrides(u), variant, metrics.Grid(), compiled=compiled)
     return {cid: found.get(f'holds_{cid}') for cid, _c, _n in metrics.CLAIMS}, found
 
 
