@@ -6,6 +6,7 @@
 [--starts K] [--workers K | --scheduler ADDRESS] [--max-iter N] --out DIR`` (docs/contracts.md).
 """
 
+import json
 import os
 import sys
 
@@ -50,6 +51,8 @@ def add_parser(sub):
                    help='columns or keys to move (default every ranged one)')
     p.add_argument('--starts', type=int, default=1, help='optimiser starts (nominal first)')
     p.add_argument('--seed', type=int, default=0)
+    p.add_argument('--start', default=None, metavar='JSON',
+                   help="continue from the point of an earlier run's calibration.json")
     p.add_argument('--max-iter', type=int, default=30)
     p.add_argument('--vm', action='store_true',
                    help='CasADi virtual machine (default: compiled when a compiler exists)')
@@ -72,8 +75,22 @@ def _claims(text):
     return claims
 
 
+def _first_point(problem, path):
+    """The point ``u`` of an earlier calibration.json (InputError if it does not fit)."""
+    try:
+        with open(path, encoding='utf-8') as fh:
+            u = np.asarray(json.load(fh)['u'], float)
+    except (OSError, ValueError, KeyError) as exc:
+        raise InputError(f'--start {path}: not a calibration.json ({exc})') from None
+    if u.shape != problem.u0.shape:
+        raise InputError(f'--start {path}: {u.size} variables, this run has {problem.u0.size}')
+    return u
+
+
 def _solve_all(problem, count, seed, max_iter, args):
     points = starts(problem, count, seed)
+    if getattr(args, 'start', None):
+        points[0] = _first_point(problem, args.start)
     if count > 1 and (args.workers or args.scheduler):
         from mp3_analysis.robustness import cluster
         client, local = cluster.open_client(args.workers, args.scheduler, 10.0, ':0')
@@ -116,10 +133,21 @@ def run(args) -> int:
     drivers = weave_drivers(problem, grads0)
     summary['explanation'] = explanation(drivers)
     write_report(args.out, summary | {'files': paths}, changes, drivers)
-    print(f'calibrate: {sum(c["feasible"] == "yes" for c in summary["claims"])} of '
+    print(f'calibrate: {sum(c["study"] == "holds" for c in summary["claims"])} of '
           f'{len(claims)} claims met; {len(changes)} numbers changed; report in '
           f'{args.out}/report.md', file=sys.stderr)
     return 0
+
+
+def _feasible(cid, constrained, holds, bind, result):
+    if cid not in constrained:
+        return 'yes (checked, not constrained)' if holds else 'not constrained'
+    if holds:
+        return 'yes'
+    mine = {n: b for n, b in bind.items() if n.split('.')[0] == cid}
+    if any(b['free'] for b in mine.values()) or not mine:
+        return f"not shown: the optimiser stopped ({result['message']}) with free directions"
+    return 'no: the bounds bind'
 
 
 def _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdict, count):
@@ -133,8 +161,7 @@ def _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdi
             f'study: {nominal_verdict.get(cid)}',
             'result': margin_text(best['margins'], cid) if cid in constrained else '-',
             'study': {True: 'holds', False: 'does not hold', None: 'not evaluable'}[holds],
-            'feasible': ('yes' if holds else 'no') if cid in constrained else
-            ('holds' if holds else 'not constrained'),
+            'feasible': _feasible(cid, constrained, holds, bind, result=best),
             'binding': {n: b for n, b in bind.items() if n.split('.')[0] == cid}})
     return {'constrained': constrained, 'claims': rows, 'variables': len(problem.params),
             'distance': best['distance'], 'starts': count,

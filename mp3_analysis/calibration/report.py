@@ -31,7 +31,8 @@ def _claim_lines(summary):
     for c in summary['claims']:
         bind = '; '.join(
             f"{name}: " + ', '.join(f'`{p}` ({side})' for p, side, _g in info['bounds'][:6])
-            + (f" ({info['past_bounds']:.2f})" if info['past_bounds'] is not None else '')
+            + (f" ({info['past_bounds']:.2f})" if info['past_bounds'] is not None else
+               ' (free directions remain)' if info.get('free') else '')
             for name, info in c['binding'].items()) or '-'
         lines.append(f"| {c['claim']} | {c['nominal']} | {c['result']} | {c['study']} | "
                      f"{c['feasible']} | {bind} |")

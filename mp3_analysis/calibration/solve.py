@@ -23,6 +23,8 @@ from mp3_sim.codegen import compiler
 BOUND_TOL = 1e-6
 #: A variable that moved less than this (range units) is reset to its nominal.
 SNAP = 1e-4
+#: Share of a gradient's largest component below which a component does not count.
+SIGNIFICANT = 1e-3
 
 
 class _Cached:
@@ -65,7 +67,15 @@ def solve_from(problem, start, max_iter=30):
 
 
 def binding(problem, result):
-    """Per violated margin: the bounds that bind and the first-order distance past them."""
+    """Per violated margin: the bounds that bind, and whether free directions remain.
+
+    A variable binds when it sits at a bound and the margin's gradient there points out of
+    the box (by more than SIGNIFICANT of the gradient's largest component). When the rest of
+    the gradient (the free directions) is still significant, the optimiser stopped before the
+    margin was exhausted (``free``: the claim is not shown infeasible); otherwise the margin
+    would reach zero, to first order, |margin| / |gradient over the binding variables| range
+    units past the bounds (``past_bounds``).
+    """
     out = {}
     u = result['u']
     at_low, at_high = u <= BOUND_TOL, u >= 1 - BOUND_TOL
@@ -73,12 +83,17 @@ def binding(problem, result):
         if value >= 0:
             continue
         g = result['gradients'][name]
+        big = np.abs(g) >= SIGNIFICANT * max(np.abs(g).max(), 1e-300)
         # raising the margin needs u_j to grow where g_j > 0, to shrink where g_j < 0
-        outward = (at_high & (g > 0)) | (at_low & (g < 0))
-        norm = float(np.linalg.norm(g[outward]))
+        outward = ((at_high & (g > 0)) | (at_low & (g < 0))) & big
+        blocked = norm = float(np.linalg.norm(g[outward]))
+        free = float(np.linalg.norm(g[~outward & big]))
+        order = np.flatnonzero(outward)[np.argsort(-np.abs(g[outward]))]
         out[name] = {'bounds': [(problem.params[j].name, 'high' if at_high[j] else 'low',
-                                 float(g[j])) for j in np.flatnonzero(outward)],
-                     'past_bounds': (-value / norm) if norm > 0 else None}
+                                 float(g[j])) for j in order],
+                     'free': free > SIGNIFICANT * max(blocked, free),
+                     'past_bounds': (-value / norm) if norm > 0 and free <= SIGNIFICANT * norm
+                     else None}
     return out
 
 
