@@ -55,3 +55,22 @@ def test_bad_input_is_one_line_and_exit_2(argv, text, tmp_path):
                          capture_output=True, text=True)
     assert res.returncode == 2
     assert len(res.stderr.strip().splitlines()) == 1 and text in res.stderr
+
+
+def test_binding_bounds_and_free_directions():
+    """A margin blocked by two bounds; one with a free direction left is not 'infeasible'."""
+    from types import SimpleNamespace
+
+    from mp3_analysis.calibration.solve import binding
+    params = [SimpleNamespace(name=n) for n in ('a', 'b', 'c')]
+    problem = SimpleNamespace(params=params)
+    result = {'u': np.array([1.0, 0.0, 0.5]),
+              'margins': {'C2.unstable_at_50': -0.3, 'C4': -0.1},
+              'gradients': {'C2.unstable_at_50': np.array([3.0, -4.0, 0.0]),
+                            'C4': np.array([1.0, 0.0, 2.0])}}
+    out = binding(problem, result)
+    blocked = out['C2.unstable_at_50']
+    assert [b[:2] for b in blocked['bounds']] == [('b', 'low'), ('a', 'high')]
+    assert not blocked['free']
+    assert blocked['past_bounds'] == pytest.approx(0.3 / 5.0)
+    assert out['C4']['free'] and out['C4']['past_bounds'] is None
