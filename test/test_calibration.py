@@ -74,3 +74,12 @@ def test_binding_bounds_and_free_directions():
     assert not blocked['free']
     assert blocked['past_bounds'] == pytest.approx(0.3 / 5.0)
     assert out['C4']['free'] and out['C4']['past_bounds'] is None
+
+
+def test_c2_held_only_by_naming_is_not_feasible():
+    """The study's C2 on a real root named weave (0 Hz) is reported as not met."""
+    from mp3_analysis.calibration.cli import _feasible
+    result = {'message': 'Optimization terminated successfully'}
+    text = _feasible('C2', ['C2'], True, {}, result, crossing=(44.65, 0.0))
+    assert text.startswith('no: the study check holds only by naming')
+    assert _feasible('C2', ['C2'], True, {}, result, crossing=(41.0, 2.6)) == 'yes'

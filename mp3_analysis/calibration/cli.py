@@ -17,6 +17,9 @@ from mp3_analysis.calibration.problem import VEHICLES, Problem
 from mp3_analysis.calibration.report import margin_text, weave_drivers, write_report
 from mp3_analysis.calibration.solve import binding, solve_from, starts, study_verdict
 from mp3_analysis.calibration.files import write_files
+from mp3_analysis.robustness import metrics
+from mp3_analysis.stability import EigenSweep
+from mp3_sim.model import Model
 from mp3_sim.errors import InputError
 
 FRAMING = (
@@ -76,7 +79,7 @@ def _claims(text):
 
 
 def _first_point(problem, path):
-    """The point ``u`` of an earlier calibration.json (InputError if it does not fit)."""
+    """Return the point ``u`` of an earlier calibration.json (InputError if it misfits)."""
     try:
         with open(path, encoding='utf-8') as fh:
             u = np.asarray(json.load(fh)['u'], float)
@@ -133,13 +136,30 @@ def run(args) -> int:
     drivers = weave_drivers(problem, grads0)
     summary['explanation'] = explanation(drivers)
     write_report(args.out, summary | {'files': paths}, changes, drivers)
-    print(f'calibrate: {sum(c["study"] == "holds" for c in summary["claims"])} of '
+    print(f'calibrate: {sum(c["feasible"].startswith("yes") for c in summary["claims"])} of '
           f'{len(claims)} claims met; {len(changes)} numbers changed; report in '
           f'{args.out}/report.md', file=sys.stderr)
     return 0
 
 
-def _feasible(cid, constrained, holds, bind, result):
+def weave_crossing(problem, u):
+    """First destabilising crossing (speed m/s, frequency Hz) of scooter_2w's 'weave' branch.
+
+    On the study's grid, as the study's C2 check sees it; None without one. A frequency of 0
+    means the branch the naming calls weave loses stability as a real root there.
+    """
+    model = Model(problem.vehicle('scooter_2w', u), 'simplified', compiled=False)
+    crossings = EigenSweep(model, metrics.Grid().straight).crossings()
+    first = next((c for c in crossings if c['mode'] == 'weave'
+                  and c['direction'] == 'destabilising'), None)
+    return None if first is None else (first['speed_mps'], first['freq_hz'])
+
+
+def _feasible(cid, constrained, holds, bind, result, crossing=None):
+    if cid == 'C2' and holds and crossing is not None and crossing[1] < 0.1:
+        return (f'no: the study check holds only by naming (the branch named weave '
+                f'destabilises at {crossing[0]:.2f} m/s as a real root, {crossing[1]:.2f} Hz); '
+                'the oscillatory weave margin is negative')
     if cid not in constrained:
         return 'yes (checked, not constrained)' if holds else 'not constrained'
     if holds:
@@ -152,6 +172,7 @@ def _feasible(cid, constrained, holds, bind, result):
 
 def _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdict, count):
     bind = binding(problem, best)
+    crossing = weave_crossing(problem, best['u']) if verdict.get('C2') else None
     rows = []
     for cid in claims:
         holds = verdict.get(cid)
@@ -161,11 +182,11 @@ def _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdi
             f'study: {nominal_verdict.get(cid)}',
             'result': margin_text(best['margins'], cid) if cid in constrained else '-',
             'study': {True: 'holds', False: 'does not hold', None: 'not evaluable'}[holds],
-            'feasible': _feasible(cid, constrained, holds, bind, result=best),
+            'feasible': _feasible(cid, constrained, holds, bind, best, crossing),
             'binding': {n: b for n, b in bind.items() if n.split('.')[0] == cid}})
     return {'constrained': constrained, 'claims': rows, 'variables': len(problem.params),
             'distance': best['distance'], 'starts': count,
             'evaluations': problem.evaluations, 'message': best['message'],
             'u': list(map(float, best['u'])),
             'margins': best['margins'], 'success': best['success'],
-            'changed': int(np.sum(best['u'] != problem.u0))}
+            'changed': int(np.sum(best['u'] != problem.u0)), 'c2_crossing': crossing}
