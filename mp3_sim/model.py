@@ -15,8 +15,6 @@ Functions are compiled to C once per structure and cached (docs/numerics.md); th
 an input vector, so overrides never recompile.
 """
 
-import hashlib
-import os
 import threading
 from typing import NamedTuple
 
@@ -30,32 +28,29 @@ from mp3_sim.errors import InputError
 from mp3_sim.spring import spring_energy
 from mp3_sim.state_space import Linearization
 from mp3_sim.tyre_adapter import load_vehicle_tyres
-from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, VARIANTS, build_model
+from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, VARIANTS, build_model, structure_key
 
 __all__ = ['BodyData', 'Model', 'VARIANTS']
 
-_DEFINITIONS = {}     # (variant, hash of f) -> definition: one per structure
-_BUILT = {}           # (variant, vehicle data, tyre file versions) -> definition
+_DEFINITIONS = {}     # structure_key -> definition: one per structure
 
 
-def _definition(vehicle, variant, tyres, own_tyres):
-    """Build (or reuse) the symbolic definition; equal structures share one object.
+_DEFINITIONS_LOCK = threading.Lock()
 
-    The key holds the variant: a vehicle without compliance joints has the same equations in
-    ``full`` and ``compliant``, and each model still reports the variant it was asked for.
-    A vehicle with the same data and tyre files as one built before in this process (a second
-    command in one process, a study asking again) reuses its definition without building
-    (``own_tyres``: the tyres are the vehicle's own, :attr:`Vehicle.tyres`).
+
+def _definition(vehicle, variant, tyres):
+    """Return the symbolic definition of the structure; built only for a new structure.
+
+    The key (:func:`mp3_sim.vehicle_model.structure_key`) is computed from the vehicle's layout
+    and tyre kinds without building, so a new parameter set of a known structure costs no
+    symbolic work and no compile: its numbers go into p (:meth:`Params.values`).
     """
-    same = (variant, vehicle.architecture, repr(vehicle.data),
-            tuple((t.path, os.stat(t.path).st_mtime_ns) for t in vehicle.tyres.values()))
-    if own_tyres and same in _BUILT:
-        return _BUILT[same]
-    definition = build_model(vehicle, variant, tyres)
-    key = (definition.variant, hashlib.sha256(definition.f.serialize().encode()).hexdigest())
-    definition = _DEFINITIONS.setdefault(key, definition)
-    if own_tyres:
-        _BUILT[same] = definition
+    key = structure_key(vehicle, variant, tyres)
+    definition = _DEFINITIONS.get(key)
+    if definition is None:
+        definition = build_model(vehicle, variant, tyres)
+        with _DEFINITIONS_LOCK:
+            definition = _DEFINITIONS.setdefault(key, definition)
     return definition
 
 
@@ -81,7 +76,7 @@ class Model:
         """Build the model of a loaded ``vehicle`` in ``variant`` ('full' | 'simplified')."""
         self.vehicle = vehicle
         self.tyres = tyres or load_vehicle_tyres(vehicle)
-        self.definition = _definition(vehicle, variant, self.tyres, own_tyres=not tyres)
+        self.definition = _definition(vehicle, variant, self.tyres)
         definition = self.definition
         self.variant = definition.variant
         self.architecture = definition.architecture

@@ -11,12 +11,13 @@ one line on stderr and exit code 2.
 import argparse
 import sys
 
-from mp3_analysis.cli import (eigen, mcap, params, robustness, simulate, study, tyre, urdf,
-                              validate)
+from mp3_analysis.cli import (calibrate, eigen, mcap, params, robustness, sensitivity, simulate,
+                              study, tyre, urdf, validate)
 from mp3_sim.errors import InputError
 
 # Modules providing sub-commands, in the order of `--help`.
-SUBCOMMAND_MODULES = [eigen, simulate, study, mcap, tyre, validate, params, urdf, robustness]
+SUBCOMMAND_MODULES = [eigen, simulate, study, mcap, tyre, validate, params, urdf, robustness,
+                      sensitivity, calibrate]
 
 
 class _Parser(argparse.ArgumentParser):

@@ -1,12 +1,14 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""Sub-command `study`: the paper's whole study, with the validation and robustness pages.
+"""Sub-command `study`: the paper's whole study, with its extra report pages.
 
-The pages that need packages above the study (validation, robustness) are assembled here, so
-``mp3_analysis.study`` imports none of them (docs/architecture.md: no package cycles).
+The pages that need packages above the study (validation, robustness, sensitivity,
+calibration, nonlinear) are assembled here, so ``mp3_analysis.study`` imports none of them
+(docs/architecture.md: no package cycles).
 """
 
 from mp3_analysis.cli.common import add_compile_arg, compile_mode
+from mp3_analysis.cli.sensitivity_page import study_page as sensitivity_study_page
 from mp3_analysis.study import run_study
 from mp3_analysis.validation import sharp1971
 
@@ -24,7 +26,18 @@ def robustness_page(st):
     return small_robustness.study_page(st)
 
 
-PAGES = (sharp1971.study_page, robustness_page)
+def sensitivity_page(st):
+    """Report page: exact sensitivities of the paper's critical speeds (tornado figures)."""
+    return sensitivity_study_page(st)
+
+
+def calibration_page(st):
+    """Report page: the quick calibration to the paper's conclusions (not in a quick study)."""
+    from mp3_analysis.cli import calibration_page     # imported here: optimisers and Dask
+    return calibration_page.study_page(st)
+
+
+PAGES = (sharp1971.study_page, robustness_page, sensitivity_page, calibration_page)
 
 
 def register(sub):
