@@ -96,6 +96,10 @@ class FormsAt:
             return v
         return np.concatenate([v, -np.linalg.solve(self._hw, self._hy @ v)])
 
+    def algebraic_shift(self, v) -> np.ndarray:
+        """w_v = -h_w^-1 h_(y,a) v (m,): first-order change of w along a direction v."""
+        return self._lift(v)[self._ny:]
+
     def _w_only(self, r):
         """(0, -h_w^-1 r_h): the algebraic part of a second derivative of the lift."""
         out = np.zeros(r.size, r.dtype)
