@@ -13,12 +13,13 @@ import sys
 
 from mp3_analysis import (eigen_cli, mcap_cli, params_cli, simulate_cli, study, tyre_cli,
                           urdf_cli, validation_sharp1971)
+from mp3_analysis.nonlinear import cycles_cli, hopf_cli
 from mp3_analysis.robustness import cli as robustness_cli
 from mp3_sim.errors import InputError
 
 # Modules providing sub-commands, in the order of `--help`.
 SUBCOMMAND_MODULES = [eigen_cli, simulate_cli, study, mcap_cli, tyre_cli, validation_sharp1971,
-                      params_cli, urdf_cli, robustness_cli]
+                      params_cli, urdf_cli, robustness_cli, hopf_cli, cycles_cli]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -34,7 +35,8 @@ def build_parser():
                      description='Tilting three-wheeler stability analysis (SAE 2008-32-0062).')
     sub = parser.add_subparsers(dest='command', metavar='COMMAND', parser_class=_Parser)
     for module in SUBCOMMAND_MODULES:
-        module.register(sub)
+        # modules of the planned cli layout expose add_parser(sub) (setting func=run)
+        (module.register if hasattr(module, 'register') else module.add_parser)(sub)
     return parser
 
 

@@ -40,6 +40,37 @@ def _lagrange(nodes):
     return polys, deriv, end
 
 
+def blocks(arr, rows: int, cols: int, k: int) -> np.ndarray:
+    """(k, rows, cols) blocks from CasADi's mapped (rows, k cols) horizontal concatenation."""
+    arr = np.asarray(arr)
+    return arr.reshape(rows, k, cols).transpose(1, 0, 2) if rows * cols else \
+        np.zeros((k, rows, cols))
+
+
+def pointwise_from_phi(phi: ca.Function, k: int, consts=()):
+    """Evaluator of f, h and their exact derivatives at k points, one mapped CasADi call.
+
+    Returns ``evaluate(yc (n, k), wc (m, k), a) -> dict`` with 'f' (k, n), 'h' (k, m), 'fy'
+    (k, n, n), 'fw' (k, n, m), 'fa' (k, n), 'hy' (k, m, n), 'hw' (k, m, m), 'ha' (k, m).
+    """
+    n, m = phi.size1_in(0), phi.size1_in(1)
+    y, z, a = ca.SX.sym('y', n), ca.SX.sym('w', m), ca.SX.sym('a')
+    extra = [ca.SX.sym(f'c{i}', phi.sparsity_in(3 + i)) for i in range(len(consts))]
+    values = [np.asarray(c, float).reshape(-1, 1) for c in consts]
+    f, h = phi(y, z, a, *extra)
+    point = ca.Function('pointwise', [y, z, a, *extra], [
+        f, h, ca.jacobian(f, y), ca.jacobian(f, z), ca.jacobian(f, a), ca.jacobian(h, y),
+        ca.jacobian(h, z), ca.jacobian(h, a)]).map(k)
+
+    def evaluate(yc, wc, a_value):
+        out = [np.array(o) for o in point(yc, wc, np.full((1, k), a_value), *values)]
+        return {'f': out[0].T, 'h': out[1].T.reshape(k, m), 'fy': blocks(out[2], n, n, k),
+                'fw': blocks(out[3], n, m, k), 'fa': out[4].T.reshape(k, n),
+                'hy': blocks(out[5], m, n, k), 'hw': blocks(out[6], m, m, k),
+                'ha': out[7].T.reshape(k, m)}
+    return evaluate
+
+
 class Collocation:
     """The discretized periodic-orbit equations of ``phi(y, w, a) -> (f, h)``.
 
@@ -47,21 +78,23 @@ class Collocation:
     ``size`` (unknowns), ``weights`` (d,: Gauss weights on [0, 1]).
     """
 
-    def __init__(self, phi: ca.Function, n_elements: int = 40, degree: int = 4):
-        """Set up the mesh, the basis and the mapped pointwise CasADi function."""
+    def __init__(self, phi: ca.Function, n_elements: int = 40, degree: int = 4, consts=(),
+                 pointwise=None):
+        """Set up the mesh, the basis and the pointwise derivatives.
+
+        ``consts``: values of the inputs of ``phi`` after (y, w, a), held fixed.
+        ``pointwise``: optional ``(yc (n, k), wc (m, k), a) -> dict`` giving f, h and their
+        derivatives at k points in the layout of :meth:`pointwise_from_phi` (a faster,
+        e.g. compiled, evaluation of the same functions); by default one mapped CasADi
+        function built from ``phi``.
+        """
         self.n, self.m = phi.size1_in(0), phi.size1_in(1)
         self.N, self.d = int(n_elements), int(degree)
         x, w = np.polynomial.legendre.leggauss(self.d)
         self.nodes = np.concatenate([[0.0], 0.5 * (x + 1.0)])
         self.weights = 0.5 * w
         self.polys, self.deriv, self.end = _lagrange(self.nodes)
-        y, z, a = ca.SX.sym('y', self.n), ca.SX.sym('w', self.m), ca.SX.sym('a')
-        f, h = phi(y, z, a)
-        point = ca.Function('pointwise', [y, z, a], [f, h, ca.jacobian(f, y),
-                                                     ca.jacobian(f, z), ca.jacobian(f, a),
-                                                     ca.jacobian(h, y), ca.jacobian(h, z),
-                                                     ca.jacobian(h, a)])
-        self._points = point.map(self.N * self.d)
+        self._pointwise = pointwise or pointwise_from_phi(phi, self.N * self.d, consts)
         self._layout()
 
     def _layout(self):
@@ -118,18 +151,8 @@ class Collocation:
         """Pointwise f, h and their derivatives at the collocation points (dict of arrays)."""
         Y, W, T, a = self.unpack(v)
         k = self.N * self.d
-        yc = Y[:, 1:, :].reshape(k, self.n).T
-        wc = W.reshape(k, self.m).T
-        out = [np.array(o) for o in self._points(yc, wc, np.full((1, k), a))]
-        n, m = self.n, self.m
-
-        def blocks(arr, rows, cols):
-            return arr.reshape(rows, k, cols).transpose(1, 0, 2) if rows * cols else \
-                np.zeros((k, rows, cols))
-        return {'f': out[0].T, 'h': out[1].T.reshape(k, m),
-                'fy': blocks(out[2], n, n), 'fw': blocks(out[3], n, m),
-                'fa': out[4].T.reshape(k, n), 'hy': blocks(out[5], m, n),
-                'hw': blocks(out[6], m, m), 'ha': out[7].T.reshape(k, m), 'T': T}
+        out = self._pointwise(Y[:, 1:, :].reshape(k, self.n).T, W.reshape(k, self.m).T, a)
+        return dict(out, T=T)
 
     def residual(self, v, pts=None) -> np.ndarray:
         """Collocation, algebraic and continuity residuals (the caller adds two rows)."""

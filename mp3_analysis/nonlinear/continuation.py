@@ -55,13 +55,15 @@ class Continuation:
     """Newton corrections and the pseudo-arclength walk of one collocation problem.
 
     ``scales`` (n,): state scales of the arclength metric; ``a_scale``, ``T_scale``: those of
-    the parameter and the period; ``tol``: Newton tolerance on the scaled step and residual.
+    the parameter and the period. Newton converges when the scaled step is below ``tol`` and
+    the largest residual below ``res_tol`` (in the units of the equations).
     """
 
-    def __init__(self, col, scales, a_scale=1.0, T_scale=1.0, tol=1e-10, max_iter=12):
+    def __init__(self, col, scales, a_scale=1.0, T_scale=1.0, tol=1e-10, res_tol=1e-10,
+                 max_iter=12):
         """Fix the problem and the metric."""
         self.col = col
-        self.tol, self.max_iter = tol, max_iter
+        self.tol, self.res_tol, self.max_iter = tol, res_tol, max_iter
         metric = np.zeros(col.size)
         per_state = 1.0 / np.maximum(np.asarray(scales, float), 1e-12)
         metric[col.iY] = per_state[None, None, :] / np.sqrt(col.iY.size / col.n)
@@ -89,8 +91,7 @@ class Continuation:
                 return None
             v = v + step
             scaled = np.max(np.abs(step * self.metric))
-            if scaled < self.tol and np.max(np.abs(res)) < 1e3 * self.tol * max(
-                    1.0, np.max(np.abs(v))):
+            if scaled < self.tol and np.max(np.abs(res)) < self.res_tol:
                 res = self.col.residual(v)
                 return v, it, float(np.max(np.abs(res)))
         return None

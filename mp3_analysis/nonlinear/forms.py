@@ -40,14 +40,17 @@ class ReducedForms:
     (0.0, -6.0)
     """
 
-    def __init__(self, phi: ca.Function):
-        """Build the CasADi functions of the first, second and third derivative forms."""
+    def __init__(self, phi: ca.Function, consts=()):
+        """Build the CasADi functions of the first, second and third derivative forms.
+
+        ``consts``: values of any further inputs of ``phi`` after (y, w, a), held fixed.
+        """
         self.n = phi.size1_in(0)
         self.m = phi.size1_in(1)
         n, m = self.n, self.m
         xi = ca.SX.sym('xi', n + 1 + m)
         d1, d2, d3 = (ca.SX.sym(f'd{k}', n + 1 + m) for k in (1, 2, 3))
-        f, h = phi(xi[:n], xi[n + 1:], xi[n])
+        f, h = phi(xi[:n], xi[n + 1:], xi[n], *[ca.DM(c) for c in consts])
         # the parameter's own equation a' = 0 keeps the extended field square
         field = ca.vertcat(f, ca.SX(1, 1), h)
         first = ca.jtimes(field, xi, d1)

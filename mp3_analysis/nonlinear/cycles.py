@@ -1,0 +1,86 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Limit-cycle branches of a vehicle mode, continued in speed from its Hopf point.
+
+The vehicle DAE (:mod:`.vehicle`: speed held, drive force algebraic) is discretized by
+collocation (:mod:`.collocation`) and continued by pseudo-arclength (:mod:`.continuation`)
+from the cycle that the l1 law predicts just beside the Hopf point. The branch stops at the
+end of the speed range, at ``max_steer`` of steer amplitude (beyond the tyre and contact models'
+range, as the simulator's own limit), or after ``n_points`` cycles.
+"""
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from mp3_analysis.nonlinear.collocation import Collocation
+from mp3_analysis.nonlinear.continuation import (branch_from_hopf, Continuation, folds,
+                                                 HopfStart)
+
+#: Steer amplitude (rad) of the first cycle beside the Hopf point: small, for the l1 law.
+FIRST_STEER = math.radians(0.2)
+#: Largest steer amplitude (rad) followed: about the simulator's max_steer / 2.
+MAX_STEER = 0.6
+
+
+class CycleBranch(NamedTuple):
+    """A branch of cycles with the problem it was solved on."""
+
+    hopf: object            #: :class:`.vehicle.HopfPoint`
+    col: Collocation
+    cont: Continuation
+    points: list            #: [:class:`.continuation.OrbitPoint`]
+    folds: list             #: [:class:`.continuation.Fold`]
+
+    def amplitude(self, point, name) -> float:
+        """Half peak-to-peak of model state ``name`` on the cycle (its unit, rad for angles)."""
+        return self.col.amplitude(point.v, self.hopf.dae.index(name))
+
+    def rows(self) -> list:
+        """One dict per cycle: speed, period, steer and roll amplitude, Floquet, stability."""
+        fold_at = {f.index for f in self.folds}
+        out = []
+        for k, p in enumerate(self.points):
+            lead = p.multipliers[:4]
+            _Y, W, _T, _a = self.col.unpack(p.v)
+            out.append({
+                'speed_mps': p.a, 'period_s': p.period, 'freq_hz': 1.0 / p.period,
+                'steer_amp_deg': math.degrees(self.amplitude(p, 'delta')),
+                'roll_amp_deg': math.degrees(self.amplitude(p, 'phi')),
+                'floquet_max_abs': float(np.abs(p.multipliers).max()),
+                'floquet_leading': ';'.join(f'{z.real:.6g}{z.imag:+.6g}j' for z in lead),
+                'stable': bool(p.stable), 'fold': k in fold_at,
+                'drive_force_mean_n': float(np.dot(np.tile(self.col.weights, self.col.N),
+                                                   W[:, :, -1].ravel()) / self.col.N),
+                'newton_iterations': p.iterations, 'residual': p.residual})
+        return out
+
+
+def cycle_branch(hp, speed_range, n_points=30, n_elements=40, degree=4, fast_model=None,
+                 max_steer=MAX_STEER, ds_max=0.5) -> CycleBranch:
+    """Continue the cycles born at the Hopf point ``hp`` within ``speed_range`` (m/s).
+
+    ``fast_model``: a (compiled) Model of the same vehicle whose functions evaluate the
+    collocation points (the numbers are the same; see :meth:`.vehicle.VehicleDAE.pointwise`).
+    ``ds_max``: the largest arclength step, in the metric's units (about m/s of speed).
+    """
+    dae, h = hp.dae, hp.hopf
+    col = Collocation(dae.phi, n_elements, degree, consts=dae.consts,
+                      pointwise=dae.pointwise(n_elements * degree, fast_model))
+    coeff = h.amplitude_coefficients()
+    steer = dae.index('delta')
+    # metric: a state counts 1 when its amplitude changes by what 1 m/s beyond the Hopf
+    # point gives (the l1 law), or its steady value by what 1 m/s of speed changes
+    shift = np.abs(np.linalg.solve(hp.at.A, hp.at.F_a))
+    scales = np.maximum(np.maximum(coeff, shift), 1e-3 * coeff.max())
+    cont = Continuation(col, scales, a_scale=1.0, T_scale=2 * math.pi / h.omega, tol=1e-7,
+                        res_tol=1e-8)
+    da = h.cycle_side() * (FIRST_STEER / coeff[steer]) ** 2
+    lo, hi = speed_range
+
+    def keep_going(p):
+        return lo <= p.a <= hi and col.amplitude(p.v, steer) < max_steer
+    start = HopfStart(hp.y0, hp.w0, hp.a0, hp.at, h)
+    points = branch_from_hopf(cont, start, da, n_points, ds_max=ds_max, keep_going=keep_going)
+    return CycleBranch(hp, col, cont, points, folds(points, cont.metric, cont))

@@ -1,0 +1,107 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Sub-command `limit-cycles`: the cycle branch of wobble or weave, continued in speed.
+
+Writes into ``--out``: ``limit_cycles.csv`` (one row per cycle), ``limit_cycles_folds.csv``,
+``limit_cycles.json`` (the Hopf data and folds) and ``limit_cycles.png`` (bifurcation diagram:
+steer and roll amplitude against speed, stable and unstable cycles, the steady state's
+linear stability). docs/contracts.md has the fields.
+"""
+
+import json
+import math
+import os
+
+import numpy as np
+
+from mp3_analysis.cli_common import load_model, progress_printer, write_rows
+from mp3_analysis.nonlinear.cycles import cycle_branch
+from mp3_analysis.nonlinear.figure import bifurcation_figure, steady_stability
+from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
+from mp3_analysis.stability import EigenSweep
+from mp3_sim.errors import InputError
+from mp3_sim.model import Model
+
+FIELDS = ['vehicle', 'model', 'mode', 'hopf_speed_mps', 'speed_mps', 'period_s', 'freq_hz',
+          'steer_amp_deg', 'roll_amp_deg', 'floquet_max_abs', 'floquet_leading', 'stable',
+          'fold', 'drive_force_mean_n', 'newton_iterations', 'residual']
+FOLD_FIELDS = ['vehicle', 'model', 'mode', 'hopf_speed_mps', 'fold_speed_mps']
+
+
+def add_parser(sub):
+    """Add the `limit-cycles` parser."""
+    p = sub.add_parser('limit-cycles', help='limit cycles of wobble or weave continued in '
+                                            'speed from the Hopf point (collocation)')
+    p.add_argument('vehicle', help='shipped vehicle name or a YAML path')
+    p.add_argument('--mode', required=True, choices=('wobble', 'weave'))
+    p.add_argument('--model', default='simplified', choices=('full', 'simplified'))
+    p.add_argument('--speeds', default='1:70', help="speed range 'a:b' (m/s) searched for "
+                                                    'the crossing and followed by the branch')
+    p.add_argument('--points', type=int, default=30, help='cycles on the branch (default 30)')
+    p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                   help='override a vehicle parameter, e.g. steering_damping=2x')
+    p.add_argument('--out', required=True, help='output folder')
+    p.set_defaults(func=run)
+    return p
+
+
+def parse_range(text):
+    """'a:b' with 0 < a < b, finite (m/s)."""
+    try:
+        lo, hi = (float(x) for x in str(text).split(':'))
+    except ValueError:
+        raise InputError(f"speed range {text!r}: use 'a:b' in m/s") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
+        raise InputError(f'speed range {text!r}: need 0 < a < b, finite')
+    return lo, hi
+
+
+def run(args) -> int:
+    """Compute the branch(es) of the mode's crossings in the range and write the files."""
+    lo, hi = parse_range(args.speeds)
+    if not 3 <= args.points <= 1000:
+        raise InputError(f'--points {args.points}: between 3 and 1000')
+    model = load_model(args)
+    grid = np.linspace(lo, hi, max(21, int(math.ceil(hi - lo)) + 1))
+    bar = progress_printer(f'{args.vehicle} {args.model}', grid.size)
+    try:
+        sweep = EigenSweep(model, grid, math.inf, progress=bar)
+    finally:
+        bar.close()
+    found = crossing_hopf_points(sweep, modes=(args.mode,))
+    if not found:
+        raise InputError(f'no {args.mode} crossing between {lo:g} and {hi:g} m/s')
+    fast = Model(model.vehicle, model.variant, compiled='auto')
+    rows, fold_rows, summary, branches = [], [], [], []
+    for cross, hp in found:
+        branch = cycle_branch(hp, (lo, hi), n_points=args.points, fast_model=fast)
+        branches.append(branch)
+        common = {'vehicle': model.vehicle.name, 'model': model.variant, 'mode': args.mode,
+                  'hopf_speed_mps': hp.speed}
+        rows += [dict(r, **common) for r in branch.rows()]
+        fold_rows += [dict(common, fold_speed_mps=f.a) for f in branch.folds]
+        summary.append(dict(hopf_row(cross, hp), folds=[f.a for f in branch.folds]))
+    _check_finite(rows + fold_rows)
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, 'limit_cycles.csv'), 'w') as fh:
+        write_rows(rows, FIELDS, 'csv', fh)
+    with open(os.path.join(args.out, 'limit_cycles_folds.csv'), 'w') as fh:
+        write_rows(fold_rows, FOLD_FIELDS, 'csv', fh)
+    with open(os.path.join(args.out, 'limit_cycles.json'), 'w') as fh:
+        json.dump({'vehicle': model.vehicle.name, 'model': model.variant, 'mode': args.mode,
+                   'speed_range_mps': [lo, hi], 'hopf': summary}, fh, indent=1)
+    fig = bifurcation_figure(branches, steady_stability(sweep),
+                             f'{model.vehicle.name} {model.variant}: {args.mode} cycles')
+    fig.savefig(os.path.join(args.out, 'limit_cycles.png'), dpi=110, bbox_inches='tight')
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+    return 0
+
+
+def _check_finite(rows):
+    """Refuse to write a non-finite number (one line naming the row and field)."""
+    for r in rows:
+        for key, val in r.items():
+            if isinstance(val, float) and not math.isfinite(val):
+                raise InputError(f"limit-cycles: {key} is not finite at "
+                                 f"{r.get('speed_mps', r.get('fold_speed_mps'))} m/s")

@@ -1,0 +1,106 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""The cycles checked in the time domain with the project's own simulator (mp3_sim.simulate).
+
+The cycles hold the speed by a constraint (:mod:`.vehicle`); the simulator has no such
+constraint, so its drive force is an input: along one period the cycle's own drive force
+(interpolated, periodic), over many periods a constant one (the cycle's mean, or the steady
+state's), under which the speed drifts by what the drag and the tyres' longitudinal slip
+make of the oscillation (reported: ``speed_drift_mps``).
+
+* :func:`return_check` -- a start on the orbit returns to it after one period;
+* :func:`amplitude_after` -- the steer amplitude over the last period of a run from a
+  start (on or off a cycle), for attraction and for kicks beside an unstable cycle.
+"""
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from mp3_sim.simulate import simulate
+
+#: RK4 steps per period of the cycle.
+STEPS_PER_PERIOD = 600
+
+
+class Run(NamedTuple):
+    """What a run tells about a start."""
+
+    status: str                 #: simulator status ('completed', 'diverged', 'capsized')
+    steer_amp_deg: float        #: half peak-to-peak steer over the last period run
+    start_steer_amp_deg: float  #: the same over the first period
+    speed_drift_mps: float      #: final minus initial forward speed u
+    t_end: float                #: time reached (s)
+
+
+def orbit_state(branch, point, s=0.0) -> np.ndarray:
+    """Model state (nx,) on the cycle at normalized time s (u = the held speed)."""
+    k = int(round(s * branch.col.N * 16)) % (branch.col.N * 16)
+    y = branch.col.sample(point.v, 16)[k]
+    return branch.hopf.dae.full_state(y, point.a)
+
+
+def drive_force(branch, point):
+    """Periodic drive force (N) of the cycle as a function of time t (s), starting at s = 0."""
+    col = branch.col
+    _Y, W, T, _a = col.unpack(point.v)
+    s = ((np.arange(col.N)[:, None] + col.nodes[None, 1:]) / col.N).ravel()
+    force = W[:, :, -1].ravel()
+
+    def value(t):
+        return float(np.interp((t / T) % 1.0, s, force, period=1.0))
+    return value
+
+
+def _run(model, x0, speed, duration, dt, inputs, compiled):
+    return simulate(model, duration, speed=speed, x0=x0, inputs=inputs, dt=dt,
+                    compiled=compiled)
+
+
+def return_check(model, branch, point, compiled=False) -> float:
+    """Largest deviation after one period from the orbit's start, in units of the cycle.
+
+    Each state's deviation is divided by its amplitude on the cycle (floored at 1e-3 of the
+    largest, so that states that hardly move do not divide by zero); the result is the
+    largest of these ratios.
+    """
+    T = point.period
+    dt = T / STEPS_PER_PERIOD
+    force = drive_force(branch, point)
+    x0 = orbit_state(branch, point)
+    res = _run(model, x0, point.a, STEPS_PER_PERIOD * dt, dt, lambda t: (0.0, force(t)),
+               compiled)
+    lay = res.layout
+    x_end = lay.split(res.states[-1])[1]
+    samples = branch.col.sample(point.v, 16)
+    amp = 0.5 * (samples.max(0) - samples.min(0))
+    amp = np.maximum(amp, 1e-3 * amp.max())
+    dev = np.delete(x_end - x0, branch.hopf.dae.iu)
+    return float(np.max(np.abs(dev) / amp))
+
+
+def amplitude_after(model, x0, speed, period, periods, drive, compiled=False) -> Run:
+    """Run ``periods`` periods from model state x0 at constant drive force ``drive`` (N)."""
+    dt = period / STEPS_PER_PERIOD
+    res = _run(model, x0, speed, periods * STEPS_PER_PERIOD * dt, dt, (0.0, drive), compiled)
+    steer = res.column('delta')
+    n = STEPS_PER_PERIOD
+    last = steer[-n:] if len(steer) >= n else steer
+    u = res.column('u')
+    return Run(res.status, math.degrees(0.5 * (last.max() - last.min())),
+               math.degrees(0.5 * (steer[:n].max() - steer[:n].min())),
+               float(u[-1] - u[0]), float(res.t[-1]))
+
+
+def mean_drive_force(branch, point) -> float:
+    """Mean drive force (N) over the cycle (Gauss quadrature in time)."""
+    col = branch.col
+    W = col.unpack(point.v)[1]
+    return float(np.dot(np.tile(col.weights, col.N), W[:, :, -1].ravel()) / col.N)
+
+
+def kicked_state(branch, point, trim, factor) -> np.ndarray:
+    """The steady state plus ``factor`` times the cycle's deviation from it at s = 0."""
+    x_cycle = orbit_state(branch, point)
+    return np.asarray(trim.x, float) + factor * (x_cycle - np.asarray(trim.x, float))

@@ -1,0 +1,225 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""The project's vehicle Model as a semi-explicit DAE for the nonlinear tools, and its Hopf points.
+
+**How the forward speed is held: a speed constraint.** The forward speed u of the rear contact
+(body frame) is held at the parameter a, and the drive force becomes an algebraic variable
+that keeps ``u' = 0`` (an ideal cruise control). So the bifurcation parameter is the speed
+itself, exactly as in the linear sweeps, and an oscillation cannot slow the vehicle down
+(under a constant drive force it would, through the tyres' longitudinal slip and the drag,
+and the cycle's "speed" would drift along the branch). In straight running the out-of-plane
+modes decouple from u at linear order (mirror symmetry), so the pairs and their crossing
+speeds are those of :class:`~mp3_analysis.stability.EigenSweep`; the constraint only acts
+through the nonlinear terms.
+
+DAE (``phi(y, w, a) -> (f, h)``, :mod:`.forms`): y = the model state without u (x, y, psi and
+the spin angles are ignorable and not in the state anyway), w = (rigid-contact loads z (N),
+drive force (N)), h = (g / weight, u'). The steering torque is held at the steady state's
+value (0 in straight running), the other inputs at 0. The dissipation switch is 1.
+"""
+
+import math
+from typing import NamedTuple
+
+import casadi as ca
+import numpy as np
+
+from mp3_analysis.nonlinear.collocation import blocks
+from mp3_analysis.nonlinear.forms import ReducedForms
+from mp3_analysis.nonlinear.hopf import eigenvectors, first_lyapunov, HopfCharacter
+from mp3_sim.errors import InputError
+from mp3_sim.trim import newton
+
+#: Relative speed step of the central difference of Re(lambda) in a turn (m/s per m/s).
+TURN_SPEED_STEP = 1e-4
+
+
+class VehicleDAE:
+    """The Model at a held speed u = a, with the drive force as an algebraic variable.
+
+    ``steering_torque`` (N m) is held constant; straight running uses 0.
+    """
+
+    def __init__(self, model, steering_torque: float = 0.0):
+        """Build ``phi`` from the model's symbolic f and g (exact CasADi derivatives)."""
+        self.model = model
+        self.steering_torque = float(steering_torque)
+        self.iu = model.index('u')
+        self.keep = [i for i in range(model.nx) if i != self.iu]
+        self.state_names = [model.state_names[i] for i in self.keep]
+        self.n, self.m = len(self.keep), model.nz + 1
+        d = model.definition
+        y = ca.SX.sym('y', self.n)
+        w = ca.SX.sym('w', self.m)
+        a = ca.SX.sym('a')
+        x = ca.vertcat(y[:self.iu], a, y[self.iu:])
+        # c = (steering torque N m, 1 / weight 1/N): inputs like the parameters p, so that a
+        # compiled collocation function serves every parameter set of the structure
+        p, c = ca.SX.sym('p', model.p.size), ca.SX.sym('c', 2)
+        u = ca.vertcat(c[0], w[-1], ca.SX.zeros(model.nu - 2))
+        f = d.f(x, w[:-1], u, p, 1.0)
+        g = d.g(x, w[:-1], u, p, 1.0) * c[1]        # contact equations in weights
+        rest = ca.vertcat(*[f[i] for i in self.keep])
+        h = ca.vertcat(g, f[self.iu])
+        self.phi = ca.Function('vehicle_dae', [y, w, a, p, c], [rest, h])
+        self.consts = (np.asarray(model.p, float),
+                       np.array([self.steering_torque, 1.0 / max(model.total_weight(), 1.0)]))
+        self._blocks = ca.Function('vehicle_blocks', [y, w, a, p, c], [
+            ca.jacobian(rest, y), ca.jacobian(rest, w), ca.jacobian(h, y), ca.jacobian(h, w)])
+        self._forms = None
+
+    def reduced_jacobian(self, y, w, a, steering_torque=None) -> np.ndarray:
+        """dF/dy (n, n) of the reduced field at (y, w, a), with another steering torque."""
+        tau = self.steering_torque if steering_torque is None else steering_torque
+        c = np.array([tau, self.consts[1][1]])
+        fy, fw, hy, hw = (np.array(b) for b in self._blocks(y, w, a, self.consts[0], c))
+        return fy - fw @ np.linalg.solve(hw, hy)
+
+    @property
+    def forms(self) -> ReducedForms:
+        """The derivative forms of the reduced field (built on first use: a few seconds)."""
+        if self._forms is None:
+            self._forms = ReducedForms(self.phi, self.consts)
+        return self._forms
+
+    def split(self, trim):
+        """(y, w, a) of a steady state (:class:`mp3_sim.trim.TrimResult`)."""
+        x = np.asarray(trim.x, float)
+        return x[self.keep], np.concatenate([np.asarray(trim.z, float),
+                                             [float(trim.u[1])]]), float(x[self.iu])
+
+    def full_state(self, y, a) -> np.ndarray:
+        """Model state (nx,) from y and the held speed a."""
+        return np.insert(np.asarray(y, float), self.iu, a)
+
+    def pointwise(self, k: int, model=None):
+        """Evaluator of f, h and derivatives at k points from the Model's own functions.
+
+        The layout of :func:`.collocation.pointwise_from_phi`, built from ``f``, ``g`` and
+        ``lin`` of ``model`` (default: this DAE's; give a compiled Model of the same vehicle
+        for speed), mapped over the k points: the same exact derivatives, one call each.
+        """
+        model = model or self.model
+        fun = model.functions()
+        f_map, g_map, lin_map = (fun[name].map(k) for name in ('f', 'g', 'lin'))
+        keep, iu, nx, nz, nu = self.keep, self.iu, model.nx, model.nz, model.nu
+        tau, scale = self.consts[1]
+        p = self.consts[0]
+
+        def evaluate(yc, wc, a):
+            x = np.insert(yc, iu, a, axis=0)
+            u = np.zeros((nu, k))
+            u[0], u[1] = tau, wc[-1]
+            z = wc[:-1]
+            f = np.array(f_map(x, z, u, p, 1.0))
+            g = np.array(g_map(x, z, u, p, 1.0)) * scale
+            fx, fz, gx, gz, fu, gu = (blocks(b, r, c, k) for b, r, c in zip(
+                lin_map(x, z, u, p, 1.0), (nx, nx, nz, nz, nx, nz), (nx, nz, nx, nz, nu, nu)))
+            hx = np.concatenate([gx * scale, fx[:, iu:iu + 1, :]], axis=1)    # (k, m, nx)
+            hw = np.concatenate([np.concatenate([gz * scale, gu[:, :, 1:2] * scale], 2),
+                                 np.concatenate([fz[:, iu:iu + 1], fu[:, iu:iu + 1, 1:2]],
+                                                2)], 1)
+            fw = np.concatenate([fz[:, keep], fu[:, keep, 1:2]], 2)
+            return {'f': f[keep].T, 'h': np.concatenate([g, f[iu:iu + 1]]).T,
+                    'fy': fx[:, keep][:, :, keep], 'fw': fw, 'fa': fx[:, keep, iu],
+                    'hy': hx[:, :, keep], 'hw': hw, 'ha': hx[:, :, iu]}
+        return evaluate
+
+    def index(self, name) -> int:
+        """Index of a model state in y (the state without u)."""
+        if name not in self.state_names:
+            raise InputError(f'no state {name!r} in the reduced state of {self.model.name}')
+        return self.state_names.index(name)
+
+
+class HopfPoint(NamedTuple):
+    """A Hopf point of a vehicle: the steady state and the Hopf data there."""
+
+    speed: float            #: speed V at the Hopf point (m/s), refined on the reduced model
+    trim: object            #: :class:`mp3_sim.trim.TrimResult` there
+    dae: VehicleDAE         #: the DAE it was computed with
+    y0: np.ndarray          #: reduced state
+    w0: np.ndarray          #: loads and drive force
+    a0: float               #: held forward speed u (= speed in straight running)
+    at: object              #: :class:`.forms.FormsAt`
+    hopf: HopfCharacter     #: l1, dmu/dV, eigenvectors
+
+
+def hopf_point(model, trim, radius=math.inf, omega_guess=None, dae=None,
+               refine: int = 3) -> HopfPoint:
+    """Hopf data at the crossing near the steady state ``trim``, refined in speed.
+
+    Newton on Re(lambda)(V) = 0 with d Re(lambda) / dV (``refine`` steps at most, stopping at
+    |Re lambda| < 1e-10 1/s), re-trimming at each speed. In straight running dmu/dV is exact
+    (:func:`.hopf.first_lyapunov`); in a turn (steering torque held at the trim value in the
+    DAE) it is the central difference along the turn of radius ``radius``.
+    """
+    straight = math.isinf(radius)
+    for _ in range(refine + 1):
+        if dae is None or not straight:
+            dae = VehicleDAE(model, 0.0 if straight else float(trim.u[0]))
+        y0, w0, a0 = dae.split(trim)
+        at = dae.forms.at(y0, w0, a0)
+        hopf = first_lyapunov(at, omega_guess)
+        if not straight:
+            hopf = hopf._replace(dmu_da=_turn_slope(dae, trim, radius, hopf.omega))
+        omega_guess = hopf.omega
+        if abs(hopf.re_lambda) < 1e-10 or not math.isfinite(hopf.dmu_da) or hopf.dmu_da == 0:
+            break
+        speed = trim.speed - hopf.re_lambda / hopf.dmu_da
+        nxt = newton(model, speed, radius, trim.x, trim.z, trim.u)
+        if not nxt.converged:
+            break
+        trim = nxt
+    return HopfPoint(float(trim.speed), trim, dae, y0, w0, a0, at, hopf)
+
+
+def _turn_slope(dae, trim, radius, omega):
+    """d Re(lambda) / dV of the pair near i omega along the turn (central difference)."""
+    h = TURN_SPEED_STEP * trim.speed
+    re = []
+    for v in (trim.speed - h, trim.speed + h):
+        t = newton(dae.model, v, radius, trim.x, trim.z, trim.u)
+        if not t.converged:
+            return float('nan')
+        lam, _q, _p = eigenvectors(dae.reduced_jacobian(*dae.split(t), float(t.u[0])), omega)
+        re.append(lam.real)
+    return (re[1] - re[0]) / (2 * h)
+
+
+def crossing_hopf_points(sweep, modes=None) -> list:
+    """(crossing, HopfPoint) for every complex-pair crossing of an EigenSweep.
+
+    ``modes``: names to keep (default all main modes). Real-root crossings (freq_hz 0) are
+    not Hopf points and are left out by the caller's contract (they are listed by
+    ``critical``).
+    """
+    out = []
+    for cross in sweep.crossings():
+        if cross['freq_hz'] <= 0 or (modes is not None and cross['mode'] not in modes):
+            continue
+        k = int(np.argmin(np.abs(sweep.speeds - cross['speed_mps'])))
+        near = sweep.trims[k]
+        trim = newton(sweep.model, cross['speed_mps'], sweep.radius, near.x, near.z, near.u)
+        if not trim.converged:
+            raise InputError(f"no steady state at the {cross['mode']} crossing "
+                             f"{cross['speed_mps']:.4f} m/s (residual {trim.residual:.3g})")
+        out.append((cross, hopf_point(sweep.model, trim, sweep.radius,
+                                      2 * math.pi * cross['freq_hz'])))
+    return out
+
+
+def hopf_row(cross, hp) -> dict:
+    """The `hopf` fields of one crossing (docs/contracts.md)."""
+    h, dae = hp.hopf, hp.dae
+    coeff = np.degrees(h.amplitude_coefficients())
+    q_steer, q_roll = h.q[dae.index('delta')], h.q[dae.index('phi')]
+    return {'mode': cross['mode'], 'branch': cross['branch'], 'direction': cross['direction'],
+            'sweep_speed_mps': cross['speed_mps'], 'speed_mps': hp.speed,
+            'freq_hz': h.omega / (2 * math.pi), 'l1': h.l1, 'verdict': h.verdict,
+            'dre_dv': h.dmu_da, 're_residual': h.re_lambda,
+            'cycle_side': 'above' if h.cycle_side() > 0 else 'below',
+            'steer_amp_deg_per_sqrt_mps': float(coeff[dae.index('delta')]),
+            'roll_amp_deg_per_sqrt_mps': float(coeff[dae.index('phi')]),
+            'roll_over_steer': float(abs(q_roll) / abs(q_steer)),
+            'roll_phase_deg': float(np.degrees(np.angle(q_roll / q_steer)))}
