@@ -11,8 +11,16 @@ one line on stderr and exit code 2.
 import argparse
 import sys
 
-from mp3_analysis import (eigen_cli, mcap_cli, params_cli, simulate_cli, study, tyre_cli,
-                          urdf_cli, validation_sharp1971)
+from mp3_analysis import (
+    eigen_cli,
+    mcap_cli,
+    params_cli,
+    simulate_cli,
+    study,
+    tyre_cli,
+    urdf_cli,
+    validation_sharp1971,
+)
 from mp3_analysis.nonlinear import cycles_cli, hopf_cli
 from mp3_analysis.robustness import cli as robustness_cli
 from mp3_sim.errors import InputError

@@ -15,8 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from mp3_analysis.nonlinear.collocation import Collocation
-from mp3_analysis.nonlinear.continuation import (branch_from_hopf, Continuation, folds,
-                                                 HopfStart)
+from mp3_analysis.nonlinear.continuation import Continuation, HopfStart, branch_from_hopf, folds
 
 #: Steer amplitude (rad) of the first cycle beside the Hopf point: small, for the l1 law.
 FIRST_STEER = math.radians(0.2)

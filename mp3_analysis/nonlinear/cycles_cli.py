@@ -62,7 +62,7 @@ def run(args) -> int:
     if not 3 <= args.points <= 1000:
         raise InputError(f'--points {args.points}: between 3 and 1000')
     model = load_model(args)
-    grid = np.linspace(lo, hi, max(21, int(math.ceil(hi - lo)) + 1))
+    grid = np.linspace(lo, hi, max(21, math.ceil(hi - lo) + 1))
     bar = progress_printer(f'{args.vehicle} {args.model}', grid.size)
     try:
         sweep = EigenSweep(model, grid, math.inf, progress=bar)

@@ -11,8 +11,14 @@ crossing speed d(Re lambda)/dv and the amplitude law of the cycle near the cross
 import math
 import sys
 
-from mp3_analysis.cli_common import (add_vehicle_args, load_model, parse_radius, parse_speeds,
-                                     progress_printer, write_rows)
+from mp3_analysis.cli_common import (
+    add_vehicle_args,
+    load_model,
+    parse_radius,
+    parse_speeds,
+    progress_printer,
+    write_rows,
+)
 from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
 from mp3_analysis.stability import EigenSweep
 from mp3_sim.errors import InputError

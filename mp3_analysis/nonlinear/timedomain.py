@@ -36,7 +36,7 @@ class Run(NamedTuple):
 
 def orbit_state(branch, point, s=0.0) -> np.ndarray:
     """Model state (nx,) on the cycle at normalized time s (u = the held speed)."""
-    k = int(round(s * branch.col.N * 16)) % (branch.col.N * 16)
+    k = round(s * branch.col.N * 16) % (branch.col.N * 16)
     y = branch.col.sample(point.v, 16)[k]
     return branch.hopf.dae.full_state(y, point.a)
 

@@ -18,6 +18,7 @@ drive force (N)), h = (g / weight, u'). The steering torque is held at the stead
 value (0 in straight running), the other inputs at 0. The dissipation switch is 1.
 """
 
+import copy
 import math
 from typing import NamedTuple
 
@@ -26,9 +27,15 @@ import numpy as np
 
 from mp3_analysis.nonlinear.collocation import blocks
 from mp3_analysis.nonlinear.forms import ReducedForms
-from mp3_analysis.nonlinear.hopf import eigenvectors, first_lyapunov, HopfCharacter
+from mp3_analysis.nonlinear.hopf import HopfCharacter, eigenvectors, first_lyapunov
 from mp3_sim.errors import InputError
 from mp3_sim.trim import newton
+
+#: States that leave the symmetry plane (zero in straight running), with their rates.
+OUT_OF_PLANE = ('phi', 'delta', 'v', 'r', 'beta', 'frame_twist', 'rear_twist', 'rider_lean')
+#: Left/right states of the three-wheeler, equal in straight running.
+MIRROR_PAIRS = (('chi11_dot', 'chi12_dot'), ('theta11', 'theta12'),
+                ('theta11_dot', 'theta12_dot'), ('left.slip_x', 'right.slip_x'))
 
 #: Relative speed step of the central difference of Re(lambda) in a turn (m/s per m/s).
 TURN_SPEED_STEP = 1e-4
@@ -145,6 +152,26 @@ class HopfPoint(NamedTuple):
     hopf: HopfCharacter     #: l1, dmu/dV, eigenvectors
 
 
+def symmetric(model, x) -> np.ndarray:
+    """Straight-running state ``x`` made exactly mirror-symmetric.
+
+    The trim leaves out-of-plane states at rounding level (1e-12), not 0. The tyre laws have
+    terms like sign(slip) and sqrt(kappa^2 + tan(alpha)^2) whose third derivatives at zero
+    slip depend on which side of zero a 1e-12 lands; at the exact symmetric state they take
+    the mean of both sides, the coefficient a symmetric oscillation averages.
+    """
+    x = np.array(x, float)
+    names = model.state_names
+    for i, name in enumerate(names):
+        if name.removesuffix('_dot') in OUT_OF_PLANE or name.endswith('.slip_y'):
+            x[i] = 0.0
+    for left, right in MIRROR_PAIRS:
+        if left in names and right in names:
+            i, j = names.index(left), names.index(right)
+            x[i] = x[j] = 0.5 * (x[i] + x[j])
+    return x
+
+
 def hopf_point(model, trim, radius=math.inf, omega_guess=None, dae=None,
                refine: int = 3) -> HopfPoint:
     """Hopf data at the crossing near the steady state ``trim``, refined in speed.
@@ -158,6 +185,9 @@ def hopf_point(model, trim, radius=math.inf, omega_guess=None, dae=None,
     for _ in range(refine + 1):
         if dae is None or not straight:
             dae = VehicleDAE(model, 0.0 if straight else float(trim.u[0]))
+        if straight:
+            trim = copy.copy(trim)
+            trim.x, trim._jacobians = symmetric(model, trim.x), None
         y0, w0, a0 = dae.split(trim)
         at = dae.forms.at(y0, w0, a0)
         hopf = first_lyapunov(at, omega_guess)
