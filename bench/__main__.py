@@ -9,7 +9,7 @@ import sys
 # Benchmark modules, each with ``run(args)``. Listed as they are written.
 BENCHMARKS = ['bench.bench_sim', 'bench.bench_sweep', 'bench.bench_codegen', 'bench.bench_mcap',
               'bench.bench_tyre', 'bench.bench_nodes', 'bench.bench_visual',
-              'bench.bench_robustness']
+              'bench.bench_robustness', 'bench.bench_nonlinear']
 
 
 def main(argv=None):

@@ -11,6 +11,7 @@ linear stability). docs/contracts.md has the fields.
 import json
 import math
 import os
+import sys
 
 import numpy as np
 
@@ -81,7 +82,10 @@ def run(args) -> int:
         rows += [dict(r, **common) for r in branch.rows()]
         fold_rows += [dict(common, fold_speed_mps=f.a) for f in branch.folds]
         summary.append(dict(hopf_row(cross, hp), folds=[f.a for f in branch.folds]))
-    _check_finite(rows + fold_rows)
+    bad = _non_finite(rows + fold_rows)
+    if bad:
+        print(f'limit-cycles: {bad}; nothing written', file=sys.stderr)
+        return 1
     os.makedirs(args.out, exist_ok=True)
     with open(os.path.join(args.out, 'limit_cycles.csv'), 'w') as fh:
         write_rows(rows, FIELDS, 'csv', fh)
@@ -98,10 +102,11 @@ def run(args) -> int:
     return 0
 
 
-def _check_finite(rows):
-    """Refuse to write a non-finite number (one line naming the row and field)."""
+def _non_finite(rows):
+    """A line naming the first non-finite field (row speed and key), or '' when none."""
     for r in rows:
         for key, val in r.items():
             if isinstance(val, float) and not math.isfinite(val):
-                raise InputError(f"limit-cycles: {key} is not finite at "
-                                 f"{r.get('speed_mps', r.get('fold_speed_mps'))} m/s")
+                return (f"{key} is not finite at "
+                        f"{r.get('speed_mps', r.get('fold_speed_mps'))} m/s")
+    return ''

@@ -20,8 +20,13 @@ import numpy as np
 
 from mp3_sim.simulate import simulate
 
-#: RK4 steps per period of the cycle.
-STEPS_PER_PERIOD = 600
+#: Largest RK4 step (s): 2000 steps per second, at least 100 per period.
+MAX_STEP = 5e-4
+
+
+def steps_per_period(period: float) -> int:
+    """RK4 steps per period of the cycle (step <= MAX_STEP, at least 100)."""
+    return max(100, math.ceil(period / MAX_STEP))
 
 
 class Run(NamedTuple):
@@ -65,12 +70,11 @@ def return_check(model, branch, point, compiled=False) -> float:
     largest, so that states that hardly move do not divide by zero); the result is the
     largest of these ratios.
     """
-    T = point.period
-    dt = T / STEPS_PER_PERIOD
+    n = steps_per_period(point.period)
     force = drive_force(branch, point)
     x0 = orbit_state(branch, point)
-    res = _run(model, x0, point.a, STEPS_PER_PERIOD * dt, dt, lambda t: (0.0, force(t)),
-               compiled)
+    res = _run(model, x0, point.a, point.period, point.period / n,
+               lambda t: (0.0, force(t)), compiled)
     lay = res.layout
     x_end = lay.split(res.states[-1])[1]
     samples = branch.col.sample(point.v, 16)
@@ -82,10 +86,9 @@ def return_check(model, branch, point, compiled=False) -> float:
 
 def amplitude_after(model, x0, speed, period, periods, drive, compiled=False) -> Run:
     """Run ``periods`` periods from model state x0 at constant drive force ``drive`` (N)."""
-    dt = period / STEPS_PER_PERIOD
-    res = _run(model, x0, speed, periods * STEPS_PER_PERIOD * dt, dt, (0.0, drive), compiled)
+    n = steps_per_period(period)
+    res = _run(model, x0, speed, periods * period, period / n, (0.0, drive), compiled)
     steer = res.column('delta')
-    n = STEPS_PER_PERIOD
     last = steer[-n:] if len(steer) >= n else steer
     u = res.column('u')
     return Run(res.status, math.degrees(0.5 * (last.max() - last.min())),

@@ -26,6 +26,7 @@ import math
 import time
 
 from mp3_analysis import validation_sharp1971
+from mp3_analysis.nonlinear.study_page import nonlinear_page
 from mp3_analysis.steering_torque_figure import steering_torque_parts_figure
 from mp3_analysis.study import claims, figures, report
 from mp3_analysis.study.sweeps import Study, turn_speed_limit, VEHICLES
@@ -59,7 +60,7 @@ def robustness_page(st):
     return small_robustness.study_page(st)
 
 
-EXTRA_PAGES = [sharp1971_page, robustness_page]
+EXTRA_PAGES = [sharp1971_page, robustness_page, nonlinear_page]
 
 
 def _steering_torque_parts(st, variant):
