@@ -53,7 +53,7 @@ K, M, W, A3, TAU = 2.0, 1.5, 3.0, -0.4, 0.8
 
 
 def _four_state(sigma, algebraic):
-    """The pair (x, y) with extra states (u, v): differential, or algebraic (a DAE)."""
+    """Build the pair (x, y) with extra states (u, v): differential, or algebraic (a DAE)."""
     x = ca.SX.sym('x', 2 if algebraic else 4)
     extra = ca.SX.sym('e', 2) if algebraic else x[2:]
     al = ca.SX.sym('a')

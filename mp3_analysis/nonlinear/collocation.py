@@ -48,7 +48,7 @@ def blocks(arr, rows: int, cols: int, k: int) -> np.ndarray:
 
 
 def pointwise_from_phi(phi: ca.Function, k: int, consts=()):
-    """Evaluator of f, h and their exact derivatives at k points, one mapped CasADi call.
+    """Return an evaluator of f, h and their exact derivatives at k points (one CasADi call).
 
     Returns ``evaluate(yc (n, k), wc (m, k), a) -> dict`` with 'f' (k, n), 'h' (k, m), 'fy'
     (k, n, n), 'fw' (k, n, m), 'fa' (k, n), 'hy' (k, m, n), 'hw' (k, m, m), 'ha' (k, m).
@@ -136,7 +136,7 @@ class Collocation:
         return Y, W, float(v[self.iT]), float(v[self.ia])
 
     def times(self) -> np.ndarray:
-        """Normalized times s (N, d + 1) of the nodes of every element."""
+        """Return the normalized times s (N, d + 1) of the nodes of every element."""
         return (np.arange(self.N)[:, None] + self.nodes[None, :]) / self.N
 
     def guess(self, orbit, algebraic, T, a) -> np.ndarray:
@@ -240,7 +240,7 @@ class Collocation:
         return 0.5 * (self._extreme(Y, 1.0) - self._extreme(Y, -1.0))
 
     def _extreme(self, Yk, sign):
-        """max over the orbit of sign * y_k: each element's polynomial at its stationary points."""
+        """Return max of sign * y_k over the orbit (each element's polynomial extrema)."""
         best = -np.inf
         for coef in Yk:
             poly = sum((c * p for c, p in zip(coef, self.polys)), np.poly1d([0.0]))

@@ -97,7 +97,7 @@ class Continuation:
         return None
 
     def at_parameter(self, v_guess, a) -> OrbitPoint | None:
-        """The orbit at fixed parameter a from v_guess (phase against the guess)."""
+        """Solve the orbit at fixed parameter a from v_guess (phase against the guess)."""
         row = np.zeros(self.col.size)
         row[self.col.ia] = 1.0
         v_guess = v_guess.copy()
@@ -149,7 +149,7 @@ class Continuation:
 
 
 def _turns(points):
-    """Indices k where the parameter increment changes sign at point k."""
+    """Return the indices k where the parameter increment changes sign at point k."""
     da = np.diff([p.a for p in points])
     return [k for k in range(1, len(da)) if da[k - 1] * da[k] < 0]
 

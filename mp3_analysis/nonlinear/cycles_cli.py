@@ -103,7 +103,7 @@ def run(args) -> int:
 
 
 def _non_finite(rows):
-    """A line naming the first non-finite field (row speed and key), or '' when none."""
+    """Return a line naming the first non-finite field (speed, key), or '' when none."""
     for r in rows:
         for key, val in r.items():
             if isinstance(val, float) and not math.isfinite(val):

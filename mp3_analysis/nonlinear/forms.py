@@ -62,7 +62,7 @@ class ReducedForms:
         self._d3 = ca.Function('d3', [xi, d1, d2, d3], [third])
 
     def at(self, y, w, a) -> 'FormsAt':
-        """The forms at the point (y, w, a); ``h`` should vanish there (an equilibrium)."""
+        """Evaluate the forms at the point (y, w, a), an equilibrium (``h`` vanishes there)."""
         xi = np.concatenate([np.asarray(y, float).ravel(), [float(a)],
                              np.asarray(w, float).ravel()])
         return FormsAt(self, xi)
@@ -125,11 +125,11 @@ class FormsAt:
                              (u, v, s))
 
     def B(self, u, v) -> np.ndarray:
-        """Second derivative form of F: B(u, v) = d^2 F / (ds dt) at y + s u + t v."""
+        """Return the second derivative form of F, d^2 F(y + s u + t v) / (ds dt) at 0."""
         return self._project(self._d2(self._lift(u), self._lift(v)))
 
     def C(self, u, v, s) -> np.ndarray:
-        """Third derivative form of F in the directions u, v, s."""
+        """Return the third derivative form of F in the directions u, v, s."""
         xu, xv, xs = self._lift(u), self._lift(v), self._lift(s)
         total = self._d3(xu, xv, xs)
         for (a, b), c in (((xu, xv), xs), ((xu, xs), xv), ((xv, xs), xu)):
@@ -138,7 +138,7 @@ class FormsAt:
 
 
 def _complex_form(real_form, args):
-    """A real multilinear form at complex arguments: the sum over real/imaginary parts."""
+    """Evaluate a real multilinear form at complex arguments (sum over real/imag parts)."""
     args = [np.asarray(a) for a in args]
     if not any(np.iscomplexobj(a) for a in args):
         return real_form(*[a.astype(float) for a in args])

@@ -91,7 +91,8 @@ def first_lyapunov(at, omega_guess=None) -> HopfCharacter:
     >>> import casadi as ca
     >>> from mp3_analysis.nonlinear.forms import ReducedForms
     >>> y = ca.SX.sym('y', 2); a = ca.SX.sym('a'); r2 = y[0] ** 2 + y[1] ** 2
-    >>> f = ca.vertcat(a * y[0] - 2 * y[1] - 0.5 * y[0] * r2, 2 * y[0] + a * y[1] - 0.5 * y[1] * r2)
+    >>> f = ca.vertcat(a * y[0] - 2 * y[1] - 0.5 * y[0] * r2,
+    ...                2 * y[0] + a * y[1] - 0.5 * y[1] * r2)
     >>> phi = ca.Function('phi', [y, ca.SX.sym('w', 0), a], [f, ca.SX(0, 1)])
     >>> h = first_lyapunov(ReducedForms(phi).at([0, 0], [], 0.0))
     >>> round(h.l1, 12), round(h.dmu_da, 12), h.verdict     # l1 = 2 (-0.5) / 2

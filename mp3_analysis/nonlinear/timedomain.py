@@ -104,6 +104,6 @@ def mean_drive_force(branch, point) -> float:
 
 
 def kicked_state(branch, point, trim, factor) -> np.ndarray:
-    """The steady state plus ``factor`` times the cycle's deviation from it at s = 0."""
+    """Return the steady state plus ``factor`` times the cycle's deviation at s = 0."""
     x_cycle = orbit_state(branch, point)
     return np.asarray(trim.x, float) + factor * (x_cycle - np.asarray(trim.x, float))

@@ -100,7 +100,7 @@ class VehicleDAE:
         return np.insert(np.asarray(y, float), self.iu, a)
 
     def pointwise(self, k: int, model=None):
-        """Evaluator of f, h and derivatives at k points from the Model's own functions.
+        """Return an evaluator of f, h and derivatives at k points from the Model's functions.
 
         The layout of :func:`.collocation.pointwise_from_phi`, built from ``f``, ``g`` and
         ``lin`` of ``model`` (default: this DAE's; give a compiled Model of the same vehicle
@@ -205,7 +205,7 @@ def hopf_point(model, trim, radius=math.inf, omega_guess=None, dae=None,
 
 
 def _turn_slope(dae, trim, radius, omega):
-    """d Re(lambda) / dV of the pair near i omega along the turn (central difference)."""
+    """Return d Re(lambda) / dV of the pair near i omega along the turn (central difference)."""
     h = TURN_SPEED_STEP * trim.speed
     re = []
     for v in (trim.speed - h, trim.speed + h):
@@ -240,7 +240,7 @@ def crossing_hopf_points(sweep, modes=None) -> list:
 
 
 def hopf_row(cross, hp) -> dict:
-    """The `hopf` fields of one crossing (docs/contracts.md)."""
+    """Return the `hopf` fields of one crossing (docs/contracts.md)."""
     h, dae = hp.hopf, hp.dae
     coeff = np.degrees(h.amplitude_coefficients())
     q_steer, q_roll = h.q[dae.index('delta')], h.q[dae.index('phi')]
