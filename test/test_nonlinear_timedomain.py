@@ -9,7 +9,9 @@
   it returns after one period; starts at half and 1.5 times the cycle both end on it.
 
 Tolerances: the return check's deviation is measured in units of each state's amplitude on the
-cycle; RK4 at <= 0.5 ms and the interpolated drive force give 7e-4 (measured), 5e-3 allowed.
+cycle (floored at 1e-3 of the largest); RK4 at <= 0.5 ms with the cycle's drive force sampled
+at mid-step gives 2e-4 (sport_2004 at 46.5 m/s, measured; 2.4e-5 at a quarter of the step),
+1e-3 allowed.
 """
 
 import math
@@ -23,7 +25,7 @@ from mp3_sim.model import Model
 from mp3_sim.trim import straight, sweep
 from mp3_sim.vehicle_params import load_vehicle
 
-RETURN_TOL = 5e-3
+RETURN_TOL = 1e-3
 
 
 def _branch(name, speed, freq, stop):

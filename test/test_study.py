@@ -65,6 +65,19 @@ def test_study_writes_figures_csv_report_and_mcap(study_dir):
     assert all('json_schema' in c.metadata for c in summary.channels.values())
 
 
+def test_study_has_the_nonlinear_page(study_dir):
+    with open(os.path.join(study_dir, 'report.md')) as fh:
+        md = fh.read()
+    page = md.split('## Beyond linear: Hopf character and limit cycles', 1)[1]
+    # the Hopf character of both vehicles' wobble and one rider sentence each
+    assert '| mp3 | simplified | wobble | destabilising |' in page
+    assert '| scooter_2w | simplified | wobble | destabilising |' in page
+    assert page.count('subcritical') >= 2 and '**mp3** (three-wheeler)' in page
+    assert '**scooter_2w** (two-wheeler)' in page
+    for name in ('mp3', 'scooter_2w'):
+        assert os.path.isfile(os.path.join(study_dir, f'nonlinear_wobble_{name}.png'))
+
+
 def test_sport_2004_wobble_and_weave_in_the_literature_range():
     # Sharp, Evangelou & Limebeer 2004 (second-hand; docs/data_sources.md,
     # config/reference/sharp2004.yaml results_published): wobble about 7.6 Hz, least damped

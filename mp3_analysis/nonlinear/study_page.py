@@ -19,7 +19,6 @@ from mp3_analysis.nonlinear.figure import bifurcation_figure, steady_stability
 from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
 from mp3_analysis.stability import EigenSweep
 from mp3_sim.codegen import compiler
-from mp3_sim.model import Model
 
 VEHICLES = (('mp3', 'three-wheeler'), ('scooter_2w', 'two-wheeler'))
 HOPF_FIELDS = ['vehicle', 'model', 'mode', 'direction', 'speed_mps', 'freq_hz', 'l1',
@@ -87,21 +86,21 @@ def nonlinear_page(st):
                  'cycle_side says on which side of the crossing the cycle lives.\n\n'
                  + _table(hopf_rows, HOPF_FIELDS))
     branches, sentences, checks = [], [], []
-    fast_ok = compiler() is not None and not quick
+    # the study runs on the virtual machine (no compile): 20 elements (the wobble is nearly
+    # sinusoidal; 40 give the same amplitudes to 4 digits); the time-domain check needs the
+    # compiled RK4 loop, which the study's virtual-driver run of the mp3 builds anyway
+    simulate_ok = compiler() is not None and not quick
     for name, label in VEHICLES:
         sweep, hps = wobble[name]
         if not hps:
             sentences.append(f'**{name}**: no wobble crossing below {top:g} m/s.')
             continue
         hp = hps[0]
-        fast = Model(st.model(name, 'simplified').vehicle, 'simplified',
-                     compiled='auto') if fast_ok else None
         branch = cycle_branch(hp, (hp.speed - 25.0, hp.speed + 10.0),
-                              n_points=6 if quick else 30, n_elements=20 if quick else 40,
-                              fast_model=fast, ds_max=1.0)
+                              n_points=6 if quick else 30, n_elements=20, ds_max=1.0)
         branches.append((name, sweep, branch))
         sentences.append(_rider(name, label, hp, branch))
-        if fast_ok:
+        if simulate_ok and name == 'mp3':
             point = branch.points[len(branch.points) // 2]
             dev = td.return_check(st.model(name, 'simplified'), branch, point, compiled=True)
             checks.append(f'| {name} | {point.a:.2f} | '

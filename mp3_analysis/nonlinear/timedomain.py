@@ -17,6 +17,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 from mp3_sim.simulate import simulate
 
@@ -52,9 +53,13 @@ def drive_force(branch, point):
     _Y, W, T, _a = col.unpack(point.v)
     s = ((np.arange(col.N)[:, None] + col.nodes[None, 1:]) / col.N).ravel()
     force = W[:, :, -1].ravel()
+    # periodic cubic spline through the collocation points (linear interpolation's error
+    # left 2e-2 of the spin rates' small oscillation after one period; the spline 1e-3)
+    spline = CubicSpline(np.append(s, s[0] + 1.0), np.append(force, force[0]),
+                         bc_type='periodic')
 
     def value(t):
-        return float(np.interp((t / T) % 1.0, s, force, period=1.0))
+        return float(spline((t / T) % 1.0))
     return value
 
 
@@ -73,8 +78,11 @@ def return_check(model, branch, point, compiled=False) -> float:
     n = steps_per_period(point.period)
     force = drive_force(branch, point)
     x0 = orbit_state(branch, point)
-    res = _run(model, x0, point.a, point.period, point.period / n,
-               lambda t: (0.0, force(t)), compiled)
+    dt = point.period / n
+    # the simulator holds an input over each step: sampling it at the step's middle makes
+    # the hold second order (sampled at the start, the spin rates kept a first-order error)
+    res = _run(model, x0, point.a, point.period, dt, lambda t: (0.0, force(t + 0.5 * dt)),
+               compiled)
     lay = res.layout
     x_end = lay.split(res.states[-1])[1]
     samples = branch.col.sample(point.v, 16)
