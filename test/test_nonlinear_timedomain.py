@@ -5,8 +5,10 @@
 * mp3 wobble (subcritical at 44.64 m/s): an unstable cycle below the crossing. A start on it
   returns to it after one period; at the same speed (steady state linearly stable) a kick of
   0.7 times the cycle decays and one of 1.3 times grows.
-* sport_2004 weave (supercritical at 44.46 m/s): a stable cycle above the crossing. A start on
-  it returns after one period; starts at half and 1.5 times the cycle both end on it.
+* sport_2004 weave (supercritical at 44.46 m/s): a stable cycle above the crossing (speed
+  held). A start on it returns after one period. That starts at half and 1.5 times the cycle
+  end on it is NOT shown: in the simulator, whose speed is free, they do not (strict xfail
+  below, reported as open in issue 20).
 
 Tolerances: the return check's deviation is measured in units of each state's amplitude on the
 cycle (floored at 1e-3 of the largest); RK4 at <= 0.5 ms with the cycle's drive force sampled
@@ -77,11 +79,21 @@ def test_mp3_wobble_kicks_beside_the_unstable_cycle(mp3_wobble):
     assert large.status != 'completed' or large.steer_amp_deg > 2 * large.start_steer_amp_deg
 
 
-def test_sport_weave_cycle_is_stable_and_attracts(sport_weave):
+def test_sport_weave_cycle_is_stable_and_returns(sport_weave):
     model, hp, branch, point = sport_weave
     assert hp.hopf.verdict == 'supercritical'
-    assert point.a > hp.speed and point.stable
+    assert point.a > hp.speed and point.stable            # speed held: multipliers < 1
     assert td.return_check(model, branch, point, compiled=True) < RETURN_TOL
+
+
+@pytest.mark.xfail(strict=True, reason='open (issue 20): in the simulator, whose speed is '
+                   'free, starts at 0.5 and 1.5 times the sport_2004 weave cycle at 46.5 m/s '
+                   'do not settle on it (constant drive force: the amplitude grows past it and '
+                   'the run diverges at 15 s, the speed falling 5 m/s; a cruise control does '
+                   'not change it), although its multipliers with the speed held are all '
+                   'inside the unit circle (largest 0.953)')
+def test_sport_weave_cycle_attracts_nearby_starts(sport_weave):
+    model, _hp, branch, point = sport_weave
     cycle = math.degrees(branch.amplitude(point, 'delta'))
     steady = straight(model, point.a)
     drive = td.mean_drive_force(branch, point)

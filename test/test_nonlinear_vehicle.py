@@ -129,3 +129,25 @@ def test_bad_input_is_one_line_and_exit_2(argv, words, tmp_path):
     if err:
         assert len(err.strip().splitlines()) == 1 and words in err
     assert not any(tmp_path.iterdir())             # nothing written
+
+
+def test_limit_cycles_command_writes_csv_json_figure(tmp_path, monkeypatch):
+    monkeypatch.setenv('MP3_STABILITY_NO_COMPILE', '1')       # the VM: no compile in tests
+    out = tmp_path / 'cycles'
+    code, _out, err = _cli(['limit-cycles', 'mp3', '--mode', 'wobble', '--speeds', '40:47',
+                            '--points', '4', '--out', str(out)])
+    assert code == 0, err
+    import csv
+    import json
+    with open(out / 'limit_cycles.csv') as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 4
+    speeds = [float(r['speed_mps']) for r in rows]
+    assert all(40 <= v < MP3_WOBBLE for v in speeds)          # subcritical: below
+    assert all(r['stable'] == 'False' for r in rows)
+    assert all(math.isfinite(float(r[k])) for r in rows for k in
+               ('period_s', 'steer_amp_deg', 'roll_amp_deg', 'floquet_max_abs'))
+    summary = json.loads((out / 'limit_cycles.json').read_text())
+    assert summary['hopf'][0]['verdict'] == 'subcritical'
+    assert (out / 'limit_cycles.png').stat().st_size > 5000
+    assert (out / 'limit_cycles_folds.csv').read_text().startswith('vehicle,model,mode,')

@@ -115,3 +115,4 @@ def kicked_state(branch, point, trim, factor) -> np.ndarray:
     """Return the steady state plus ``factor`` times the cycle's deviation at s = 0."""
     x_cycle = orbit_state(branch, point)
     return np.asarray(trim.x, float) + factor * (x_cycle - np.asarray(trim.x, float))
+
