@@ -21,16 +21,27 @@ from mp3_analysis.stability import EigenSweep
 from mp3_sim.codegen import compiler
 
 VEHICLES = (('mp3', 'three-wheeler'), ('scooter_2w', 'two-wheeler'))
+#: Top speed (m/s) searched for a wobble crossing beyond the study's grid.
+WOBBLE_TOP = 65.0
 HOPF_FIELDS = ['vehicle', 'model', 'mode', 'direction', 'speed_mps', 'freq_hz', 'l1',
                'verdict', 'dre_dv', 'cycle_side', 'steer_amp_deg_per_sqrt_mps']
 CYCLE_FIELDS = ['vehicle', 'speed_mps', 'period_s', 'steer_amp_deg', 'roll_amp_deg',
                 'floquet_max_abs', 'stable', 'fold']
 
 
-def _hopf_rows(st, name, variant, speeds):
-    sweep = EigenSweep(st.model(name, variant), speeds)
+def _hopf_rows(st, name, variant):
+    """Hopf rows of the study's own straight-running sweep (cached: no extra sweep)."""
+    sweep = st.eigen(name, variant, math.inf)
     found = crossing_hopf_points(sweep)
     return sweep, found, [dict(hopf_row(c, hp), vehicle=name, model=variant)
+                          for c, hp in found]
+
+
+def _wobble_beyond(st, name, top):
+    """Hopf rows of the wobble above the study's grid (the scooter's is near 56 m/s)."""
+    sweep = EigenSweep(st.model(name, 'simplified'), np.arange(top, WOBBLE_TOP + 1e-9, 1.0))
+    found = crossing_hopf_points(sweep, modes=('wobble',))
+    return sweep, found, [dict(hopf_row(c, hp), vehicle=name, model='simplified')
                           for c, hp in found]
 
 
@@ -68,18 +79,21 @@ def nonlinear_page(st):
     """Report page ``(title, markdown)``; writes the figures and CSV files it shows."""
     from mp3_analysis.study.figures import save
     quick = st.quick
-    top = 65.0
-    speeds = list(np.arange(1.0, top + 1e-9, 2.0 if quick else 0.5))
     hopf_rows, parts = [], []
     st.log('nonlinear page: Hopf character and wobble cycles')
     variants = ('simplified',) if quick else ('simplified', 'full')
     wobble = {}
     for name, _label in VEHICLES:
         for variant in variants:
-            sweep, found, rows = _hopf_rows(st, name, variant, speeds)
+            sweep, found, rows = _hopf_rows(st, name, variant)
             hopf_rows += rows
             if variant == 'simplified':
                 wobble[name] = (sweep, [hp for c, hp in found if c['mode'] == 'wobble'])
+        if not wobble[name][1]:
+            sweep, found, rows = _wobble_beyond(st, name, float(wobble[name][0].speeds[-1]))
+            hopf_rows += rows
+            wobble[name] = (sweep, [hp for _c, hp in found])
+    top = WOBBLE_TOP
     parts.append('First Lyapunov coefficient l1 (Kuznetsov) at every complex-pair crossing '
                  'of straight running, speed held (docs/numerics.md, "Beyond linear"). '
                  'Subcritical: an unstable cycle exists on the linearly stable side; '
@@ -97,7 +111,7 @@ def nonlinear_page(st):
             continue
         hp = hps[0]
         branch = cycle_branch(hp, (hp.speed - 25.0, hp.speed + 10.0),
-                              n_points=6 if quick else 30, n_elements=20, ds_max=1.0)
+                              n_points=6 if quick else 20, n_elements=20, ds_max=1.5)
         branches.append((name, sweep, branch))
         sentences.append(_rider(name, label, hp, branch))
         if simulate_ok and name == 'mp3':
