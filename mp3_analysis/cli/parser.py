@@ -11,13 +11,13 @@ one line on stderr and exit code 2.
 import argparse
 import sys
 
-from mp3_analysis.cli import (calibrate, eigen, mcap, params, robustness, sensitivity, simulate,
-                              study, tyre, urdf, validate)
+from mp3_analysis.cli import (calibrate, eigen, hopf, limit_cycles, mcap, params, robustness,
+                              sensitivity, simulate, study, tyre, urdf, validate)
 from mp3_sim.errors import InputError
 
 # Modules providing sub-commands, in the order of `--help`.
 SUBCOMMAND_MODULES = [eigen, simulate, study, mcap, tyre, validate, params, urdf, robustness,
-                      sensitivity, calibrate]
+                      sensitivity, calibrate, hopf, limit_cycles]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -33,7 +33,8 @@ def build_parser():
                      description='Tilting three-wheeler stability analysis (SAE 2008-32-0062).')
     sub = parser.add_subparsers(dest='command', metavar='COMMAND', parser_class=_Parser)
     for module in SUBCOMMAND_MODULES:
-        module.register(sub)
+        # modules of the planned cli layout expose add_parser(sub) (setting func=run)
+        (module.register if hasattr(module, 'register') else module.add_parser)(sub)
     return parser
 
 

@@ -9,6 +9,7 @@ calibration, nonlinear) are assembled here, so ``mp3_analysis.study`` imports no
 
 from mp3_analysis.cli.common import add_compile_arg, compile_mode
 from mp3_analysis.cli.sensitivity_page import study_page as sensitivity_study_page
+from mp3_analysis.nonlinear.study_page import nonlinear_page
 from mp3_analysis.study import run_study
 from mp3_analysis.validation import sharp1971
 
@@ -37,7 +38,8 @@ def calibration_page(st):
     return calibration_page.study_page(st)
 
 
-PAGES = (sharp1971.study_page, robustness_page, sensitivity_page, calibration_page)
+PAGES = (sharp1971.study_page, robustness_page, nonlinear_page, sensitivity_page,
+         calibration_page)
 
 
 def register(sub):
