@@ -28,9 +28,9 @@ $(STAMP): requirements.txt setup.py
 
 build: venv
 	@$(ROS_ENV); cd $(CURDIR) && colcon --log-base log build --symlink-install \
-		--paths . --build-base build --install-base install --event-handlers console_cohesion- \
+		--paths . mp3_stability_interfaces third_party/tf2_msgs --build-base build --install-base install --event-handlers console_cohesion- \
 		> /dev/null || { echo 'colcon build failed, see log/latest_build'; exit 1; }
-	@echo "built: install/mp3_stability (source install/setup.bash)"
+	@echo "built: install/{mp3_stability,mp3_stability_interfaces,tf2_msgs} (source install/setup.bash)"
 
 test: build
 	@$(ROS_ENV); source install/setup.bash && MP3_STABILITY_MADE_VENV=1 $(PY) -m pytest

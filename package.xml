@@ -48,7 +48,10 @@
   <exec_depend>python3-pandas</exec_depend>
   <exec_depend>python3-pyarrow</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
+  <!-- built in the same colcon build: mp3_stability_interfaces/ (typed messages, the
+       ~/linearize service) and third_party/tf2_msgs/ (TFMessage, no PyPI wheel exists) -->
   <exec_depend>tf2_msgs</exec_depend>
+  <depend>mp3_stability_interfaces</depend>
   <!-- foxglove-sdk (requirements.txt): the foxglove executable's WebSocket server -->
   <exec_depend>python3-foxglove-sdk-pip</exec_depend>
 

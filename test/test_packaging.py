@@ -37,7 +37,8 @@ ROSDEP_KEYS = {
 }
 ROS_PACKAGES = {'rclpy', 'rcl_interfaces', 'builtin_interfaces', 'std_msgs', 'sensor_msgs',
                 'geometry_msgs', 'nav_msgs', 'std_srvs', 'rosgraph_msgs', 'diagnostic_msgs',
-                'ament_index_python', 'visualization_msgs', 'tf2_msgs'}
+                'ament_index_python', 'visualization_msgs', 'tf2_msgs',
+                'mp3_stability_interfaces'}
 
 
 def _declared(*tags):
