@@ -68,31 +68,71 @@ def test_bad_inputs_are_dropped_counted_and_never_integrated(ros_context, execut
     assert reported()[-1]['steering_torque_nm'] == '1.5'
 
 
-def test_linearize_service_matches_eigensweep(ros_context, executor):
-    from std_srvs.srv import Trigger
+def _call_linearize(sim, executor, **request):
+    from mp3_stability_interfaces.srv import Linearize
 
+    client = sim.create_client(Linearize, '/mp3/simulator/linearize')
+    assert spin_until(executor, client.service_is_ready)
+    fut = client.call_async(Linearize.Request(**request))
+    assert spin_until(executor, fut.done, max_spins=20000)
+    return fut.result()
+
+
+def _sorted_roots(values):
+    return sorted(values, key=lambda v: (round(abs(v), 6), -v.imag))
+
+
+def test_linearize_service_matches_eigensweep(ros_context, executor):
+    """The typed ~/linearize at the current state gives mp3-stability eigen's roots to 1e-9."""
     from mp3_analysis.stability import EigenSweep
 
     sim = _sim(ros_context, start_paused=False)
     executor.add_node(sim)
     assert spin_until(executor, lambda: sim.core.steps >= 50)
-    client = sim.create_client(Trigger, '/mp3/simulator/linearize')
-    assert spin_until(executor, client.service_is_ready)
-    fut = client.call_async(Trigger.Request())
-    assert spin_until(executor, fut.done)
-    resp = fut.result()
+    resp = _call_linearize(sim, executor, current_state=True, with_matrices=True)
     assert resp.success, resp.message
-    res = json.loads(resp.message)
-    assert res['refined'] is True and res['radius_m'] is None
-    assert abs(res['speed_mps'] - 10.0) < 1e-6
-    assert set(res['state']) == set(sim.core.model.state_names)
-    assert {'steering_torque_nm', 'drive_force_n'} == set(res['inputs'])
-    ref = EigenSweep(sim.core.model, [10.0])
-    for mode in ('weave', 'wobble'):
-        want = [lam for lam, lab, _v in ref.per_speed[0] if lab == mode and lam.imag > 0][0]
-        got = [complex(e['re'], e['im']) for e in res['eigenvalues']
-               if e['mode'] == mode and e['im'] > 0][0]
-        assert abs(got - want) <= 0.05 * abs(want), (mode, got, want)
+    an = resp.analysis
+    model = sim.core.model
+    assert an.steady_state.trimmed and an.radius == 0.0 and an.vehicle == 'mp3'
+    assert abs(an.speed - 10.0) < 1e-6
+    assert list(an.steady_state.state_names) == list(model.state_names)
+    assert list(an.steady_state.input_names) == list(model.input_names)
+    stamp_ns = an.header.stamp.sec * 10**9 + an.header.stamp.nanosec
+    assert 50 * 10**6 <= stamp_ns <= sim._stamp_ns()      # the sim time of the state
+    nx, nu = len(resp.state_names), len(resp.input_names)
+    assert (nx, nu) == (model.nx, model.nu) and len(resp.a) == nx * nx and len(resp.b) == nx * nu
+    ref = EigenSweep(model, [10.0])
+    want = _sorted_roots([lam for lam, _lab, _v in ref.per_speed[0]])
+    got = _sorted_roots([complex(e.re, e.im) for e in an.eigenvalues])
+    assert len(got) == len(want) == nx
+    assert max(abs(g - w) for g, w in zip(got, want)) <= 1e-9 * max(1.0, max(map(abs, want)))
+    names = {lab for _lam, lab, _v in ref.per_speed[0]}
+    assert {'weave', 'wobble'} <= {e.mode for e in an.eigenvalues} <= names
+    for e in an.eigenvalues:    # the derived fields are those of the root
+        lam = complex(e.re, e.im)
+        assert e.frequency == pytest.approx(abs(lam.imag) / (2 * math.pi), abs=1e-12)
+        if abs(lam) > 0:
+            assert e.damping_ratio == pytest.approx(-lam.real / abs(lam), abs=1e-12)
+    a = np.array(resp.a).reshape(nx, nx)      # A itself: its roots are the eigenvalues
+    assert _sorted_roots(np.linalg.eigvals(a)) == pytest.approx(got, abs=1e-9)
+
+
+def test_linearize_service_at_an_operating_point(ros_context, executor):
+    """An operating point (speed, radius) is trimmed like `eigen`; a bad one is refused."""
+    from mp3_analysis.stability import EigenSweep
+
+    sim = _sim(ros_context)
+    executor.add_node(sim)
+    resp = _call_linearize(sim, executor, current_state=False, speed=15.0, radius=50.0)
+    assert resp.success, resp.message
+    assert resp.analysis.radius == 50.0 and resp.analysis.steady_state.trimmed
+    assert len(resp.a) == 0                  # no matrices unless asked for
+    ref = EigenSweep(sim.core.model, [15.0], 50.0)
+    want = _sorted_roots([lam for lam, _lab, _v in ref.per_speed[0]])
+    got = _sorted_roots([complex(e.re, e.im) for e in resp.analysis.eigenvalues])
+    assert max(abs(g - w) for g, w in zip(got, want)) <= 1e-9 * max(map(abs, want))
+    bad = _call_linearize(sim, executor, current_state=False, speed=-1.0)
+    assert not bad.success and 'speed' in bad.message
 
 
 def test_capsize_stops_cleanly_and_reset_restarts(ros_context, executor):

@@ -55,7 +55,9 @@ Time modes:
 
 Paused or stopped, no timer runs (no CPU). Services: ``~/reset`` (std_srvs/Trigger: back to
 the initial trim; the clock keeps running), ``~/pause`` (std_srvs/SetBool: true pauses),
-``~/linearize`` (std_srvs/Trigger: JSON in ``message``, see :meth:`SimulatorNode.linearize_json`).
+``~/linearize`` (mp3_stability_interfaces/srv/Linearize: at the current state or at the steady
+state of a speed and radius, eigenvalues with mode names, A and B on request; see
+:meth:`SimulatorNode.on_linearize`).
 
 Parameters (``config/ros/simulator.yaml``; table in ``docs/contracts.md``): read-only
 ``vehicle``, ``overrides``, ``model``, ``dt``, ``publish_rate``, ``initial_speed``,
@@ -71,7 +73,6 @@ ERROR, with reason and time) is published, integration halts, and ``~/reset`` st
 Nothing non-finite is ever integrated or published.
 """
 
-import json
 import math
 import time
 
@@ -87,11 +88,15 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension
 from std_srvs.srv import SetBool, Trigger
 
-from mp3_analysis.live_linearization import linearize_report
+from mp3_stability_interfaces.srv import Linearize
+
+from mp3_sim import operating_point
 from mp3_sim.model import Model
 from mp3_sim.errors import InputError
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS, Params,
                                      run, STATE_QOS)
+from mp3_sim.ros.interfaces import modal_analysis_message
+from mp3_sim.ros.mode_namer import name_roots
 from mp3_sim.ros.simulator_diagnostics import DiagnosticsMixin
 from mp3_sim.ros.simulator_lockstep import LockstepMixin
 from mp3_sim.ros.simulator_params import read_parameters
@@ -220,7 +225,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)
         self.create_service(Trigger, '~/reset', self.on_reset)
         self.create_service(SetBool, '~/pause', self.on_pause)
-        self.create_service(Trigger, '~/linearize', self.on_linearize)
+        self.create_service(Linearize, '~/linearize', self.on_linearize)
 
     # --- inputs ---------------------------------------------------------------------------
     def on_torque(self, msg):
@@ -394,25 +399,44 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
             resp.message += f' (stopped: {self.core.reason}; call ~/reset)'
         return resp
 
-    def on_linearize(self, _req, resp):
-        """Service ``~/linearize``: JSON of :meth:`linearize_json` in ``message``."""
+    def on_linearize(self, req, resp):
+        """Service ``~/linearize`` (mp3_stability_interfaces/srv/Linearize).
+
+        ``current_state``: the running state (refined to the steady state at its speed and
+        yaw rate when near one); otherwise the steady state at ``speed`` (m/s) and ``radius``
+        (m, 0 = straight). ``success`` false with the reason in ``message`` when the point
+        cannot be analysed; a failed solve never stops the node.
+        """
         try:
-            resp.message = self.linearize_json()
-            resp.success = True
-        except Exception as exc:    # a failed solve is reported, never a dead node
-            resp.success, resp.message = False, json.dumps({'error': str(exc)})
+            res = self.linearize(req.current_state, req.speed, req.radius)
+            fields = operating_point.modal_analysis_fields(
+                res, vehicle=self.cfg['vehicle'], variant=self.cfg['model'],
+                stamp_ns=self._stamp_ns() if req.current_state else 0)
+        except (InputError, ValueError, RuntimeError, np.linalg.LinAlgError) as exc:
+            resp.success, resp.message = False, str(exc)
+            return resp
+        resp.analysis = modal_analysis_message(fields)
+        if req.with_matrices:
+            if not (np.all(np.isfinite(res.a)) and np.all(np.isfinite(res.b))):
+                resp.success, resp.message = False, 'A or B is not finite here'
+                return resp
+            resp.state_names, resp.input_names = list(res.state_names), list(res.input_names)
+            resp.a = [float(v) for v in res.a.ravel()]
+            resp.b = [float(v) for v in res.b.ravel()]
+        resp.success, resp.message = True, f'{res.note} (simulator {self.core.status})'
         return resp
 
-    def linearize_json(self):
-        """Return the linearization at the current state as a JSON string.
+    def linearize(self, current_state=True, speed=0.0, radius=0.0):
+        """Return the :class:`mp3_sim.operating_point.OperatingPointAnalysis` asked for.
 
-        Keys: speed_mps, radius_m (null = straight), yaw_rate_rps, sim_time_s, refined,
-        trim_residual, note, model, status, state {name: value}, inputs
-        {steering_torque_nm, drive_force_n}, eigenvalues [{re, im, mode}] (1/s).
+        At the current state, or (``current_state`` false) at the steady state of ``speed``
+        (m/s) and ``radius`` (m, 0 = straight) of the simulated model.
         """
-        res = linearize_report(self.core)
-        res['status'] = self.core.status
-        return json.dumps(res, allow_nan=False)
+        if current_state:
+            return operating_point.at_current_state(self.core, name_roots)
+        return operating_point.at_steady_state(
+            self.core.model, float(speed), math.inf if radius == 0 else float(radius),
+            name_roots)
 
     def close(self):
         """Stop the timers (called before the node is destroyed)."""
