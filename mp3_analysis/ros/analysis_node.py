@@ -8,17 +8,21 @@ geometry_msgs/Twist: linear.x speed, angular.z curvature 1/R), waits for a stead
 ``speed_tolerance`` m/s of the target and its spread below it, and the spread of every angular
 rate (the yaw rate from ``odom``) but the wheel spins below ``rate_tolerance`` rad/s; at most
 ``settle_timeout`` s, then it goes on and marks the point ``steady: false``), calls the
-simulator's ``simulator/linearize`` (std_srvs/Trigger) and records the result.
+simulator's ``simulator/linearize`` (mp3_stability_interfaces/srv/Linearize, current state)
+and publishes and records the result.
+
+Results: ``<namespace>/analysis/eigen`` (default ``/mp3/analysis/eigen``;
+mp3_stability_interfaces/msg/ModalAnalysis, reliable, transient local, keep last 100): one per
+speed, the simulator's analysis with ``target_speed`` and ``steady`` (the settle test) filled
+in; a failed linearization gives ``steady`` false, the reason in ``note`` and no eigenvalues.
 
 Everything goes to ``output`` (.mcap, :class:`mp3_analysis.mcap_log.McapLogger`): every topic
 under the node's namespace (default ``/mp3``, found on the graph every second), ``/clock``
-and ``/diagnostics`` (:class:`~mp3_analysis.ros.mcap_ros.TopicRecorder`, log time = the node
-clock, i.e. simulated time with ``use_sim_time``); the node's parameters as a
-``ros__parameters`` YAML attachment; and the results on the JSON channel
-``/mp3/analysis/eigen`` (``<namespace>/analysis/eigen``): ``speed_mps``, ``radius_m`` (null =
-straight), ``target_speed_mps``, ``steady``, ``refined``, ``state`` {name: value},
-``inputs``, ``eigenvalues`` [{re, im, mode}] (1/s), ``sim_time_s`` (std_msgs/String holding
-the JSON; its schema in the channel metadata). The 3D channels ``/robot_description``,
+and ``/diagnostics`` (:class:`~mp3_analysis.ros.mcap_ros.TopicRecorder`; log time = the
+message's own stamp where its type starts with one, else the node clock at reception, i.e.
+simulated time with ``use_sim_time``); the node's parameters as a ``ros__parameters`` YAML
+attachment; the results as typed ModalAnalysis messages (ros2msg schema embedded, log time
+= the stamp of the state analysed). The 3D channels ``/robot_description``,
 ``/tf_static``, ``/tf`` and ``/mp3/scene`` are computed from ``model_state`` with the model of
 ``vehicle`` and ``model`` (:class:`mp3_analysis.ros.visual_recording.ModelStateVisuals`, 50 Hz).
 
@@ -29,14 +33,16 @@ Parameters (``config/ros/analysis.yaml``): ``vehicle``, ``model`` (recorded as m
 """
 
 import collections
-import json
 import math
 
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
+from mp3_stability_interfaces.msg import ModalAnalysis
+from mp3_stability_interfaces.srv import Linearize
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import serialize_message
 from sensor_msgs.msg import JointState
-from std_srvs.srv import Trigger
 
 from mp3_analysis.mcap_log import McapLogger
 from mp3_analysis.ros.mcap_ros import TopicRecorder
@@ -46,21 +52,10 @@ from mp3_sim.model import Model
 from mp3_sim.ros.node_common import DEFAULT_NAMESPACE, one_of, Params, positive, run, STATE_QOS
 from mp3_sim.vehicle_params import load_vehicle
 
-EIGEN_SCHEMA = {
-    'title': 'mp3_stability/AnalysisEigen',
-    'type': 'object',
-    'properties': {
-        'speed_mps': {'type': 'number'}, 'radius_m': {'type': ['number', 'null']},
-        'target_speed_mps': {'type': 'number'}, 'steady': {'type': 'boolean'},
-        'refined': {'type': 'boolean'}, 'state': {'type': 'object'},
-        'inputs': {'type': 'object'}, 'sim_time_s': {'type': 'number'},
-        'eigenvalues': {'type': 'array', 'items': {
-            'type': 'object', 'properties': {'re': {'type': 'number'},
-                                             'im': {'type': 'number'},
-                                             'mode': {'type': 'string'}}}},
-    },
-    'required': ['speed_mps', 'radius_m', 'state', 'eigenvalues'],
-}
+#: The results topic: every result stays available to a late subscriber (a sweep is short).
+RESULT_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
+RESULT_TYPE = 'mp3_stability_interfaces/msg/ModalAnalysis'
 
 
 class SteadyDetector:
@@ -160,7 +155,8 @@ class AnalysisNode(Node):
         self.create_subscription(JointState, 'joint_states', self.on_joints, STATE_QOS)
         self.base = None              # (speed m/s, yaw rate rad/s) of the latest odom
         self.create_subscription(Odometry, 'odom', self.on_odom, STATE_QOS)
-        self.client = self.create_client(Trigger, 'simulator/linearize')
+        self.result_pub = self.create_publisher(ModalAnalysis, 'analysis/eigen', RESULT_QOS)
+        self.client = self.create_client(Linearize, 'simulator/linearize')
         self._discover_timer = self.create_timer(1.0, self.discover)
         self._cmd_timer = self.create_timer(period, self.send_command)
         self.discover()
@@ -182,6 +178,8 @@ class AnalysisNode(Node):
         for topic, types in self.get_topic_names_and_types():
             if topic in self.recorders or not types:
                 continue
+            if topic == self.eigen_topic:
+                continue                  # written by on_linearized itself, typed
             if topic.startswith(ns) or topic in ('/clock', '/diagnostics'):
                 self.recorders[topic] = TopicRecorder(self, self.logger, [],
                                                       types={topic: types[0]},
@@ -228,32 +226,31 @@ class AnalysisNode(Node):
         if steady or now - self.t_start > self.timeout:
             if not self.client.service_is_ready():
                 return
-            self.pending = self.client.call_async(Trigger.Request())
+            self.pending = self.client.call_async(Linearize.Request(current_state=True))
             self.pending.add_done_callback(lambda f, s=steady: self.on_linearized(f, s))
 
     def on_linearized(self, future, steady):
-        """Record one result on the JSON channel and move to the next speed."""
+        """Publish and record one result, then move to the next speed."""
         resp = future.result()
         target = self.target
-        if resp is None or not resp.success:
-            self.get_logger().error(f'linearize failed at {target} m/s: '
-                                    f'{resp.message if resp else "no response"}')
-            res = {'error': resp.message if resp else 'no response'}
+        if resp is not None and resp.success:
+            msg = resp.analysis
         else:
-            res = json.loads(resp.message)
-        res.update(target_speed_mps=target, steady=bool(steady))
-        res.setdefault('radius_m', None if self.radius == 0 else self.radius)
-        res.setdefault('speed_mps', target)
-        res.setdefault('state', {})
-        res.setdefault('eigenvalues', [])
-        self.logger.write_json(self.eigen_topic, res, max(0, self.get_clock().now().nanoseconds),
-                               schema=EIGEN_SCHEMA)
-        self.results.append(res)
-        modes = {e['mode']: e for e in res['eigenvalues'] if e['im'] >= 0}
-        weave = modes.get('weave')
+            reason = resp.message if resp is not None else 'no response'
+            self.get_logger().error(f'linearize failed at {target} m/s: {reason}')
+            msg = ModalAnalysis(vehicle=self.vehicle, model=self.variant,
+                                radius=float(self.radius), note=f'linearize failed: {reason}')
+            msg.header.stamp = self.get_clock().now().to_msg()
+        msg.target_speed, msg.steady = float(target), bool(steady)
+        self.result_pub.publish(msg)
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        self.logger.write_ros_raw(self.eigen_topic, RESULT_TYPE, serialize_message(msg),
+                                  max(0, stamp_ns))
+        self.results.append(msg)
+        weave = [e for e in msg.eigenvalues if e.mode == 'weave' and e.im >= 0]
         self.get_logger().info(
             f'{target} m/s: {"steady" if steady else "NOT steady (timeout)"}, weave '
-            + (f'{weave["re"]:.4f} {weave["im"]:+.4f}j' if weave else 'none'))
+            + (f'{weave[0].re:.4f} {weave[0].im:+.4f}j' if weave else 'none'))
         self.index += 1
         self.t_start = None
         self.pending = None
