@@ -29,6 +29,9 @@ from mp3_sim.trim import newton, sweep
 #: ``vec[:, i]``), the same name for both members of a complex pair.
 ModeNamer = Callable[[object, np.ndarray, np.ndarray], list]
 
+#: The ROS type the fields of :func:`modal_analysis_fields` encode.
+MODAL_ANALYSIS_TYPE = 'mp3_stability_interfaces/msg/ModalAnalysis'
+
 #: A state within this much roll and steer (rad) of the trim at its speed and yaw rate is
 #: replaced by that trim (the simulator near a steady state).
 NEAR_STEADY_RAD = 0.05
@@ -122,7 +125,7 @@ def at_steady_state(model, speed: float, radius: float = math.inf,
 
 
 def _refined(model, speed, radius, x, z, u):
-    """The trim near (x, z, u) at ``speed`` and ``radius``, or None when not close to one."""
+    """Return the trim near (x, z, u) at ``speed`` and ``radius``, or None when not near one."""
     if speed <= 0.1:
         return None
     tr = newton(model, speed, radius, x, z if model.nz else np.zeros(0), u)
@@ -186,19 +189,37 @@ def eigenvalue_fields(lam: complex, mode: str, branch: str = '') -> dict:
 
 
 def _radius_field(radius: float) -> float:
-    """The messages' radius: 0 for straight running (inf), else the radius (m)."""
+    """Return the messages' radius: 0 for straight running (inf), else the radius (m)."""
     return 0.0 if math.isinf(radius) else float(radius)
+
+
+def from_trim(trim, eigenvalues, modes, note: str = '') -> OperatingPointAnalysis:
+    """Return the :class:`OperatingPointAnalysis` of a :class:`mp3_sim.trim.TrimResult`.
+
+    Its eigenvalues (1/s) and mode names were found elsewhere (a sweep); A and B are empty.
+    """
+    m = trim.model
+    return OperatingPointAnalysis(
+        model_name=m.name, speed_mps=float(trim.speed), radius_m=float(trim.radius),
+        yaw_rate_rps=trim.yaw_rate, trimmed=bool(trim.converged),
+        trim_residual=float(trim.residual), note=note, state_names=list(m.state_names),
+        state=np.array(trim.x, float),
+        algebraic_names=list(m.defn.z_names) if m.nz else [],
+        algebraic=np.array(trim.z if m.nz else [], float), input_names=list(m.input_names),
+        inputs=_full_inputs(m, trim.u), a=np.zeros((0, 0)), b=np.zeros((0, 0)),
+        eigenvalues=np.asarray(eigenvalues, complex), modes=list(modes))
 
 
 def modal_analysis_fields(res: OperatingPointAnalysis, *, vehicle: str, variant: str,
                           stamp_ns: int = 0, steady: Optional[bool] = None,
-                          target_speed: float = 0.0) -> dict:
+                          target_speed: float = 0.0, branches: Optional[list] = None) -> dict:
     """Fields of a ``mp3_stability_interfaces/msg/ModalAnalysis`` of ``res`` (nested dicts).
 
     ``stamp_ns`` is the header stamp (ns; the simulated time), ``steady`` defaults to
-    ``res.trimmed``. Raises ValueError when a number is not finite (nothing non-finite is
-    published or written).
+    ``res.trimmed``, ``branches`` labels each eigenvalue's sweep branch (default ''). Raises
+    ValueError when a number is not finite (nothing non-finite is published or written).
     """
+    labels = [str(b) for b in branches] if branches is not None else [''] * len(res.modes)
     stamp_ns = int(stamp_ns)
     fields = {
         'header': {'stamp': {'sec': stamp_ns // 1_000_000_000,
@@ -215,8 +236,8 @@ def modal_analysis_fields(res: OperatingPointAnalysis, *, vehicle: str, variant:
             'algebraic_names': list(res.algebraic_names),
             'algebraic': [float(v) for v in res.algebraic],
             'input_names': list(res.input_names), 'inputs': [float(v) for v in res.inputs]},
-        'eigenvalues': [eigenvalue_fields(lam, mode)
-                        for lam, mode in zip(res.eigenvalues, res.modes)],
+        'eigenvalues': [eigenvalue_fields(lam, mode, branch)
+                        for lam, mode, branch in zip(res.eigenvalues, res.modes, labels)],
     }
     _check_finite(fields)
     return fields

@@ -2,7 +2,6 @@
 # SPDX-License-Identifier: Apache-2.0
 """The simulator node: bad inputs, ~/linearize, stops and reset, determinism, executable."""
 
-import json
 import math
 import signal
 import subprocess

@@ -62,7 +62,41 @@ def test_study_writes_figures_csv_report_and_mcap(study_dir):
     assert topics.count('/mp3/study/conclusions') == 1
     assert topics.count('/mp3/study/eigen') > 50
     assert all(s.encoding == 'ros2msg' for s in summary.schemas.values())
-    assert all('json_schema' in c.metadata for c in summary.channels.values())
+    by_topic = {c.topic: c for c in summary.channels.values()}
+    assert 'json_schema' in by_topic['/mp3/study/conclusions'].metadata     # no fixed shape
+    eigen_schema = summary.schemas[by_topic['/mp3/study/eigen'].schema_id]
+    assert eigen_schema.name == 'mp3_stability_interfaces/msg/ModalAnalysis'
+
+
+def test_study_mcap_points_are_typed_modal_analyses(tmp_path):
+    """One sweep point as ModalAnalysis: read_ros2_messages gives the sweep's numbers."""
+    from mcap_ros2.reader import read_ros2_messages
+
+    from mp3_analysis.mcap_log import McapLogger
+    from mp3_analysis.study.report import _study_point
+    from mp3_sim.operating_point import MODAL_ANALYSIS_TYPE
+
+    m = Model(load_vehicle('mp3'), 'simplified', compiled=False)
+    sweep = EigenSweep(m, [8.0, 12.0], 40.0)
+    rows = sweep.rows()
+    path = str(tmp_path / 'study.mcap')
+    with McapLogger(path) as log:
+        for k, trim in enumerate(sweep.trims):
+            log.write_ros_fields('/mp3/study/eigen', MODAL_ANALYSIS_TYPE, _study_point(
+                trim, [r for r in rows if r['speed_mps'] == trim.speed], 'mp3', 'simplified',
+                ['rider.mass=80']), k * 1_000_000)
+    got = [r.ros_msg for r in read_ros2_messages(path)]
+    assert [g.speed for g in got] == [8.0, 12.0]
+    for g, trim in zip(got, sweep.trims):
+        assert g.radius == 40.0 and g.vehicle == 'mp3' and 'rider.mass=80' in g.note
+        assert list(g.steady_state.state) == [float(v) for v in trim.x]
+        assert g.steady_state.yaw_rate == pytest.approx(8.0 / 40.0 if g.speed == 8.0
+                                                        else 12.0 / 40.0, rel=1e-6)
+        want = [(r['re'], r['im'], r['mode'], str(r['branch'])) for r in rows
+                if r['speed_mps'] == trim.speed]
+        pairs = [(e.re, e.im, e.mode, e.branch) for e in g.eigenvalues if e.im >= 0]
+        assert pairs == want
+        assert len(g.eigenvalues) == sum(2 if w[1] > 0 else 1 for w in want)
 
 
 def test_sport_2004_wobble_and_weave_in_the_literature_range():

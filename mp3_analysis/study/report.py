@@ -12,6 +12,7 @@ from markdown_it import MarkdownIt
 
 from mp3_analysis.mcap_log import McapLogger
 from mp3_analysis.study.sweeps import VEHICLES
+from mp3_sim import operating_point
 
 CLAIM_COLUMNS = (('id', 'check'), ('claim', 'the paper says'), ('quantity', 'quantity'),
                  ('speed_range', 'speed range'), ('threshold', 'test'), ('ours', 'our value'),
@@ -132,23 +133,39 @@ def write(st, claims, elapsed, pages=()):
     write_mcap(st, claims)
 
 
+def _study_point(trim, rows, name, variant, overrides):
+    """ModalAnalysis fields of one sweep point: both roots of each pair, with their branch."""
+    lams, modes, branches = [], [], []
+    for r in rows:
+        roots = [complex(r['re'], r['im'])]
+        if r['im'] > 0:
+            roots.append(complex(r['re'], -r['im']))
+        for lam in roots:
+            lams.append(lam)
+            modes.append(r['mode'])
+            branches.append(r['branch'])
+    note = 'steady state of the study sweep' + (
+        f' (overrides: {", ".join(overrides)})' if overrides else '')
+    res = operating_point.from_trim(trim, lams, modes, note)
+    return operating_point.modal_analysis_fields(res, vehicle=name, variant=variant,
+                                                 branches=branches)
+
+
 def write_mcap(st, claims):
-    """Results on JSON-schema channels (one message per sweep point) for Foxglove."""
-    schema = {'type': 'object', 'properties': {
-        'vehicle': {'type': 'string'}, 'model': {'type': 'string'},
-        'radius_m': {'type': ['number', 'string']}, 'speed_mps': {'type': 'number'},
-        'eigenvalues': {'type': 'array'}}}
+    """Typed results (ModalAnalysis, one per sweep point) and the claims as JSON, for Foxglove.
+
+    ``/mp3/study/eigen`` carries mp3_stability_interfaces/msg/ModalAnalysis (log times 1 ms
+    apart, in sweep order); ``/mp3/study/conclusions`` the claims table as JSON text (its
+    rows have no fixed shape).
+    """
     with McapLogger(os.path.join(st.out, 'study.mcap')) as log:
         t = 0
-        for (_, name, variant, radius, ov), sw in st.sweeps():
+        for (_, name, variant, _radius, ov), sw in st.sweeps():
             rows = sw.rows()
             for trim in sw.trims:
-                eig = [{'re': r['re'], 'im': r['im'], 'mode': r['mode'], 'branch': r['branch']}
-                       for r in rows if r['speed_mps'] == trim.speed]
-                log.write_json('/mp3/study/eigen', {
-                    'vehicle': name, 'model': variant, 'overrides': list(ov),
-                    'radius_m': 'inf' if math.isinf(radius) else radius,
-                    'speed_mps': float(trim.speed), 'converged': bool(trim.converged),
-                    'eigenvalues': eig}, t, schema=schema)
+                log.write_ros_fields('/mp3/study/eigen', operating_point.MODAL_ANALYSIS_TYPE,
+                                     _study_point(trim, [r for r in rows
+                                                         if r['speed_mps'] == trim.speed],
+                                                  name, variant, list(ov)), t)
                 t += 1_000_000
         log.write_json('/mp3/study/conclusions', {'conclusions': claims}, t)

@@ -13,11 +13,9 @@ from builtin_interfaces.msg import Time
 from mp3_stability_interfaces.msg import Eigenvalue, ModalAnalysis, SteadyState
 from std_msgs.msg import Header
 
-MODAL_ANALYSIS_TYPE = 'mp3_stability_interfaces/msg/ModalAnalysis'
-
 
 def modal_analysis_message(fields: dict) -> ModalAnalysis:
-    """A ``ModalAnalysis`` message of :func:`~mp3_sim.operating_point.modal_analysis_fields`."""
+    """Return the ``ModalAnalysis`` of :func:`~mp3_sim.operating_point.modal_analysis_fields`."""
     head = fields['header']
     plain = {k: v for k, v in fields.items()
              if k not in ('header', 'steady_state', 'eigenvalues')}
