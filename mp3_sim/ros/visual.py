@@ -1,38 +1,29 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""The simulator's 3D outputs: ``/robot_description`` (URDF) and, where tf2_msgs exists, ``/tf``.
+"""The simulator's 3D outputs: ``/robot_description`` (URDF), ``/tf_static`` and ``/tf``.
 
 :class:`VisualPublisher` is built by the simulator node with its model:
 
 - ``/robot_description`` (std_msgs/String, transient local, depth 1: a late subscriber such
   as robot_state_publisher, RViz or Foxglove still gets it) and the read-only parameter
   ``robot_description``: the URDF of :func:`mp3_sim.urdf.vehicle_urdf`;
-- ``/tf_static`` once (the links fixed to the main body) and ``/tf`` at every publish
-  (``odom -> main_body -> bodies``, :func:`mp3_sim.visual.body_transforms`), when the
-  ``tf2_msgs`` Python package is installed (a ROS 2 Jazzy install has it; the PyPI wheel set
-  of this venv does not, then only the description is published and the ``foxglove`` bridge
-  serves the transforms).
+- ``/tf_static`` once (the links fixed to the main body; transient local) and ``/tf`` at every
+  publish (``odom -> main_body -> bodies``, :func:`mp3_sim.visual.body_transforms`), as
+  tf2_msgs/msg/TFMessage: the standard type (``make build`` builds it from its definition,
+  ``third_party/tf2_msgs``, where no ROS install provides it), so every tf2 listener, RViz and
+  Foxglove over ROS see the vehicle.
 """
-
-import importlib
 
 from geometry_msgs.msg import TransformStamped
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from rcl_interfaces.msg import ParameterDescriptor
 from std_msgs.msg import String
+from tf2_msgs.msg import TFMessage
 
 from mp3_sim.urdf import vehicle_urdf
 from mp3_sim.visual import body_transforms, fixed_bodies
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-
-
-def _tf_message_class():
-    """Return tf2_msgs/TFMessage, or None when the package is not installed."""
-    try:
-        return importlib.import_module('tf2_msgs.msg').TFMessage
-    except ImportError:
-        return None
 
 
 def transform_message(tf, stamp):
@@ -58,22 +49,17 @@ class VisualPublisher:
         self.description_pub = node.create_publisher(String, '/robot_description', LATCHED)
         self.description_pub.publish(String(data=self.urdf))
         self._fixed = set(fixed_bodies(model))
-        self._tf_class = _tf_message_class()
-        self._tf_pub = self._static_pub = None
         self._static_sent = False
-        if self._tf_class is not None:
-            self._tf_pub = node.create_publisher(self._tf_class, '/tf', 100)
-            self._static_pub = node.create_publisher(self._tf_class, '/tf_static', LATCHED)
+        self._tf_pub = node.create_publisher(TFMessage, '/tf', 100)
+        self._static_pub = node.create_publisher(TFMessage, '/tf_static', LATCHED)
 
     def publish(self, state, stamp):
         """Publish ``/tf`` (and ``/tf_static`` the first time) at an augmented ``state``."""
-        if self._tf_class is None:
-            return
         moving, fixed = [], []
         for tf in body_transforms(self.model, state):
             (fixed if tf.child in self._fixed else moving).append(transform_message(tf, stamp))
         if not self._static_sent:
-            self._static_pub.publish(self._tf_class(transforms=fixed))
+            self._static_pub.publish(TFMessage(transforms=fixed))
             self._static_sent = True
-        self._tf_pub.publish(self._tf_class(transforms=moving))
+        self._tf_pub.publish(TFMessage(transforms=moving))
 
