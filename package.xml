@@ -56,6 +56,8 @@
   <exec_depend>python3-foxglove-sdk-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <!-- psutil (requirements.txt): the listening sockets of test_network_exposure -->
+  <test_depend>python3-psutil</test_depend>
   <!-- websockets, protobuf (requirements.txt): the Foxglove client of test_foxglove -->
   <test_depend>python3-websockets</test_depend>
   <test_depend>python3-protobuf</test_depend>

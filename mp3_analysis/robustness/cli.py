@@ -50,8 +50,12 @@ def register(sub):
                    help='speeds per steady-turn sweep (default 40)')
     p.add_argument('--connect-timeout', type=float, default=10.0,
                    help='seconds to reach --scheduler (default 10)')
-    p.add_argument('--dashboard', default=':8787',
-                   help="local cluster's dashboard address (':0' = any free port)")
+    p.add_argument('--dashboard', default='127.0.0.1:8787',
+                   help="local cluster's dashboard address (default 127.0.0.1:8787, this "
+                        "machine only; port 0 = any free port; another host is warned about)")
+    p.add_argument('--host', default='127.0.0.1',
+                   help='address the local scheduler and workers listen on (default '
+                        '127.0.0.1; another one is warned about)')
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
     p.add_argument('--out', required=True, help='study folder')
     p.set_defaults(func=run_cli)
@@ -70,7 +74,7 @@ def options(args):
                    seed=args.seed, parameters=names, model=args.model, grid=grid,
                    compiled=args.compiled,
                    workers=args.workers, scheduler=args.scheduler, resume=args.resume,
-                   timeout=args.connect_timeout, dashboard=args.dashboard,
+                   timeout=args.connect_timeout, dashboard=args.dashboard, host=args.host,
                    progress=not args.no_progress)
 
 

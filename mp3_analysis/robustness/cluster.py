@@ -19,9 +19,15 @@ from distributed import Client, LocalCluster, as_completed
 
 from mp3_analysis.robustness.evaluate import metric_columns, run_sample
 from mp3_sim.errors import InputError
+from mp3_sim.net import LOOPBACK_HOST, wide_bind_warning
+
+#: The local cluster's dashboard: on this machine only (it has no authentication).
+DEFAULT_DASHBOARD = f'{LOOPBACK_HOST}:8787'
+log = logging.getLogger(__name__)
 
 
-def open_client(workers=None, scheduler=None, timeout=10.0, dashboard=':8787'):
+def open_client(workers=None, scheduler=None, timeout=10.0, dashboard=DEFAULT_DASHBOARD,
+                host=LOOPBACK_HOST, warn=None):
     """Return (client, cluster or None).
 
     Parameters
@@ -33,7 +39,12 @@ def open_client(workers=None, scheduler=None, timeout=10.0, dashboard=':8787'):
     timeout : float
         seconds to reach the scheduler.
     dashboard : str
-        local cluster's dashboard address (``:8787``; ``:0`` picks a free port).
+        local cluster's dashboard address (``127.0.0.1:8787``; port 0 picks a free port). A
+        bare ``:PORT`` is made loopback too; another host must be named explicitly.
+    host : str
+        address the local scheduler and workers listen on (``127.0.0.1``).
+    warn : callable, optional
+        ``warn(text)`` for a non-loopback bind (default: this module's logger).
 
     Raises
     ------
@@ -49,7 +60,13 @@ def open_client(workers=None, scheduler=None, timeout=10.0, dashboard=':8787'):
             why = ' '.join(str(exc).split())[:160]
             raise InputError(f'--scheduler {scheduler}: unreachable ({why})') from None
     n = int(workers or os.cpu_count() or 1)
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+    if dashboard.strip().startswith(':'):       # ':8787' would mean every interface
+        dashboard = LOOPBACK_HOST + dashboard.strip()
+    for what, address in (('the Dask dashboard', dashboard), ('the Dask scheduler', host)):
+        text = wide_bind_warning(what, address)
+        if text:
+            (warn or log.warning)(text)
+    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host=host,
                            dashboard_address=dashboard, silence_logs=logging.ERROR)
     return Client(cluster), cluster
 

@@ -42,7 +42,8 @@ class Options:
     scheduler: str = None
     resume: bool = False
     timeout: float = 10.0
-    dashboard: str = ':8787'
+    dashboard: str = '127.0.0.1:8787'
+    host: str = '127.0.0.1'
     progress: bool = True
 
 
@@ -94,7 +95,8 @@ def run(opts, ranges=space.vehicle_ranges, log=None):
     if opts.resume:
         store.check_manifest(manifest)
     client, local = cluster.open_client(opts.workers, opts.scheduler, opts.timeout,
-                                        opts.dashboard)
+                                        opts.dashboard, opts.host,
+                                        warn=lambda text: log(f'warning: {text}'))
     created = not os.path.isdir(opts.out)
     try:
         os.makedirs(opts.out, exist_ok=True)

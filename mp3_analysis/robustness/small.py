@@ -99,7 +99,7 @@ def run_small_study(out_dir, samples=64, top=6, workers=None, seed=0, screening=
             keep = [p['name'] for p in json.load(fh)['parameters']]
     elif screening:
         params = screening_candidates(space.build_space([load_vehicle(n) for n in VEHICLES]))
-        client, local = cluster.open_client(workers, dashboard=':0')
+        client, local = cluster.open_client(workers, dashboard='127.0.0.1:0')
         try:
             log(f'robustness screening: Morris, {len(params)} parameters')
             ranked = screen(client, params, seed=seed)
@@ -108,7 +108,7 @@ def run_small_study(out_dir, samples=64, top=6, workers=None, seed=0, screening=
             local.close()
         keep = [name for name, _s in ranked[:top]]
     opts = Options(out=out_dir, vehicles=VEHICLES, samples=samples, method='sobol', seed=seed,
-                   parameters=tuple(keep), workers=workers, resume=resume, dashboard=':0')
+                   parameters=tuple(keep), workers=workers, resume=resume, dashboard='127.0.0.1:0')
     rows = run(opts, log=log)
     if ranked:
         write_csv(os.path.join(out_dir, 'screening.csv'),

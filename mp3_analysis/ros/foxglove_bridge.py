@@ -40,6 +40,7 @@ from std_msgs.msg import Float64, Float64MultiArray
 from mp3_analysis.mcap_visual import PLOTS
 from mp3_sim.integrators import Layout
 from mp3_sim.model import Model
+from mp3_sim.net import wide_bind_warning
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, one_of, Params, positive,
                                      run, STATE_QOS)
 from mp3_sim.vehicle_params import load_vehicle
@@ -103,6 +104,9 @@ class FoxgloveNode(Node):
         self.layout = Layout(self.model)
         self._names = self.layout.names()
         self.shapes = body_shapes(self.model)
+        warning = wide_bind_warning('the foxglove bridge', host)
+        if warning:
+            self.get_logger().warn(warning)
         self.server = foxglove.start_server(name='mp3_stability', host=host, port=port)
         self.port = self.server.port
         self.tf_channel = FrameTransformsChannel('/tf')
