@@ -51,8 +51,10 @@ def is_loopback(host: str) -> bool:
 def wide_bind_warning(what: str, address: str) -> str | None:
     """Return the warning for a server ``what`` listening on ``address``, None on loopback.
 
-    >>> wide_bind_warning('dashboard', ':8787')
-    'dashboard listens on every interface (:8787), not only on this machine: anyone who can reach it has no authentication to pass'
+    >>> wide_bind_warning('dashboard', ':8787').split(',')[0]
+    'dashboard listens on every interface (:8787)'
+    >>> wide_bind_warning('dashboard', 'localhost:8787') is None
+    True
     """
     host = split_host(address)
     if is_loopback(host):

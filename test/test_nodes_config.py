@@ -112,3 +112,36 @@ def test_bad_yaml_bad_rule_and_use_sim_time_are_one_line_and_exit_2(tmp_path):
         assert code == 2 and 'Traceback' not in err, (args, err)
         errors = [ln for ln in lines if 'error' in ln]
         assert len(errors) == 1 and needle in errors[0], (args, lines)
+
+
+@pytest.mark.parametrize('exe', sorted(NODES) + ['foxglove'])
+def test_unknown_parameter_name_is_one_line_and_exit_2(exe, tmp_path):
+    """A misspelt name, from -p or from a params file, is refused: rcl would keep it silently."""
+    code, lines, err = _refused(exe, '-p', 'real_time_factr:=0.0')
+    assert code == 2 and 'Traceback' not in err, err
+    assert len(lines) == 1 and lines[0].startswith(f"{exe}: error: parameter 'real_time_factr'")
+    assert 'no such parameter (from -p real_time_factr:=0.0)' in lines[0], lines
+    params = tmp_path / 'typo.yaml'
+    params.write_text('/**:\n  ros__parameters:\n    use_sim_time: false\n'
+                      '/other_node:\n  ros__parameters:\n    not_mine: 1\n'
+                      f'/mp3/{"virtual_driver" if exe == "virtual_driver" else exe}:\n'
+                      '  ros__parameters:\n    nosuch_key: 1.0\n')
+    code, lines, err = _refused(exe, '--params-file', str(params))
+    assert code == 2 and 'Traceback' not in err, err
+    assert len(lines) == 1 and "parameter 'nosuch_key'" in lines[0], lines
+    assert 'typo.yaml' in lines[0] and 'not_mine' not in lines[0]
+
+
+def test_unknown_parameter_names_a_close_match():
+    code, lines, _err = _refused('simulator', '-p', 'real_time_factr:=0.0')
+    assert code == 2 and "did you mean 'real_time_factor'?" in lines[0], lines
+
+
+def test_params_file_section_matching():
+    from mp3_sim.ros.node_common import _section_matches
+
+    for key in ('/**', '**', '/mp3/simulator', 'mp3/simulator', '/**/simulator', '/mp3/*',
+                '/*/simulator'):
+        assert _section_matches(key, '/mp3/simulator'), key
+    for key in ('/simulator', '/mp3/driver', '/*', '/other/**'):
+        assert not _section_matches(key, '/mp3/simulator'), key

@@ -133,6 +133,7 @@ class AnalysisNode(Node):
         rate_tol = p.get('rate_tolerance', 0.01, float, positive, '> 0 rad/s')
         self.timeout = p.get('settle_timeout', 60.0, float, positive, '> 0 s')
         period = p.get('command_period', 0.5, float, positive, '> 0 s')
+        p.check_unknown()
         try:
             self.logger = McapLogger(output)
         except OSError as exc:

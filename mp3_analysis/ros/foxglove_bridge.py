@@ -100,6 +100,7 @@ class FoxgloveNode(Node):
         host = p.get('host', '127.0.0.1', str, lambda s: bool(s), 'an interface address')
         port = p.get('port', 8765, int, lambda x: 0 <= x <= 65535, '0 .. 65535')
         rate = p.get('rate', 30.0, float, positive, '> 0 Hz')
+        p.check_unknown()
         self.model = Model(load_vehicle(vehicle, overrides or None), variant, compiled=False)
         self.layout = Layout(self.model)
         self._names = self.layout.names()

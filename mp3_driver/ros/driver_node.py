@@ -145,6 +145,7 @@ class DriverNode(Node):
         super().__init__(self.NODE_NAME, **kwargs)
         self.params = Params(self)
         cfg = self._read_parameters(self.params)
+        self.params.check_unknown()
         model = Model(load_vehicle(cfg['vehicle'], cfg['overrides'] or None), cfg['model'],
                       compiled=False)
         self.builder = StateBuilder(model)

@@ -66,6 +66,7 @@ class ReplayNode(Node):
         period = p.get('tick_period', 0.001, float, lambda x: 1e-4 <= x <= 1.0,
                        '1e-4 .. 1 s', 'send period (s)')
         depth = p.get('qos_depth', 1000, int, positive, '> 0')
+        p.check_unknown()
         self.player = Player(path, topics, remap, rate, loop)
         if not topics:       # all topics: leave out those whose type is not installed here
             missing = [t for t in self.player.topics

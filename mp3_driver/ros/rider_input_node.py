@@ -93,6 +93,7 @@ class RiderInputNode(Node):
         self.start_time = p.get('start_time', -1.0, float,
                                 lambda x: x == -1.0 or x >= 0.0,
                                 '-1 (when the simulator subscribes) or >= 0 s')
+        p.check_unknown()
 
         manoeuvre = None
         self.skipped = 0

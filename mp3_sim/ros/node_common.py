@@ -5,13 +5,16 @@
 - ``run(node_class, argv)``: a fresh rclpy Context with ``--ros-args`` (parameter files,
   remapping, ``use_sim_time``), the default namespace ``/mp3`` unless ``__ns`` is remapped,
   a spin loop that exits with code 0 and no traceback on SIGINT or SIGTERM, and exit code 2
-  with one line on stderr for a refused parameter.
+  with one line on stderr for a refused parameter or for a parameter name (``-p`` or a
+  params-file section that applies to the node) that the node does not declare.
 - ``Params``: declares typed parameters with descriptors (ranges, read-only), checks them,
   refusing a bad one with an ``InputError`` that names it, and guards ``set_parameters``;
 - the QoS profiles of the topics (``STATE_QOS``, ``INPUT_QOS``, ``LATCHED_QOS``).
 """
 
+import difflib
 import math
+import re
 import signal
 import sys
 
@@ -31,6 +34,10 @@ import yaml
 from mp3_sim.errors import InputError
 
 DEFAULT_NAMESPACE = '/mp3'
+
+# The argv of the running executable (set by run()): the parameter names a user gave, checked
+# against the node's declarations by Params.check_unknown. None for a node built in a test.
+_run_argv = None
 
 #: High-rate state streams (joint_states, model_state, odom, tyre/*): sensor data, i.e. best
 #: effort, volatile, keep the last 10 (a late sample is worth less than the next one).
@@ -135,6 +142,16 @@ class Params:
         except (InvalidParameterTypeException, InvalidParameterValueException) as exc:
             raise InputError(str(exc).split(':')[0], where=f'parameter {name!r}') from None
         return value
+
+    def check_unknown(self, also=()):
+        """Refuse (InputError) a parameter the user set that the node has not declared.
+
+        Called by each node once its parameters are declared and before anything heavy (a
+        compile, a file, a server) starts; ``also`` names parameters declared later. Only for
+        a node started by :func:`run` (the command line's names).
+        """
+        if _run_argv is not None:
+            check_known_parameters(self.node, _run_argv, also)
 
     def checked(self, name, value):
         """Return ``value`` coerced to the kind of ``name``; raise InputError when refused."""
@@ -262,6 +279,74 @@ def _check_params_file(path):
         raise InputError('expected node names mapping to ros__parameters', where=where)
 
 
+def _section_matches(key, fqn):
+    """Return True when a params-file node key (``/**``, ``/mp3/simulator``...) names ``fqn``.
+
+    rcl's rules: a key is a node's fully qualified name in which ``*`` stands for one name
+    token and ``**`` for any number of them; a key without a leading slash is absolute too.
+    """
+    pattern = ''
+    for token in key.strip('/').split('/'):
+        if token == '**':
+            pattern += '(?:/[^/]+)*'
+        else:
+            pattern += '/' + re.escape(token).replace(r'\*', '[^/]*')
+    return re.fullmatch(pattern, fqn) is not None
+
+
+def _flatten(params, prefix=''):
+    """Yield the dotted names of a ``ros__parameters`` mapping (nested keys joined by '.')."""
+    for name, value in params.items():
+        if isinstance(value, dict):
+            yield from _flatten(value, f'{prefix}{name}.')
+        else:
+            yield f'{prefix}{name}'
+
+
+def requested_parameters(argv, fqn):
+    """Return [(name, source)] of the parameters ``argv``'s --ros-args set on node ``fqn``.
+
+    ``-p NAME:=V`` (and ``-p NODE:NAME:=V`` for this node's name) and every section of a
+    ``--params-file`` whose key matches ``fqn`` (:func:`_section_matches`). The files were
+    checked by :func:`check_ros_args` already.
+    """
+    out, in_ros, args = [], False, list(argv)
+    node_name = fqn.rsplit('/', 1)[-1]
+    for i, arg in enumerate(args):
+        if arg in ('--ros-args', '--'):
+            in_ros = arg == '--ros-args'
+        elif in_ros and arg in ('-p', '--param') and i + 1 < len(args):
+            rule = args[i + 1].partition(':=')[0]
+            node, sep, name = rule.rpartition(':')
+            if not sep or node in (node_name, fqn):
+                out.append((name, f'-p {args[i + 1]}'))
+        elif in_ros and arg == '--params-file' and i + 1 < len(args):
+            with open(args[i + 1], encoding='utf-8') as fh:
+                data = yaml.safe_load(fh)
+            for key, section in data.items():
+                if _section_matches(str(key), fqn):
+                    out += [(name, f'params file {args[i + 1]!r} ({key})')
+                            for name in _flatten(section['ros__parameters'])]
+    return out
+
+
+def check_known_parameters(node, argv, also=()):
+    """Raise InputError for a parameter set in ``argv`` that ``node`` does not declare.
+
+    ``also``: names the node declares later (accepted here).
+
+    rcl keeps an override of an undeclared name without a word, so a misspelt
+    ``real_time_factr`` would leave the real one at its default.
+    """
+    declared = node.list_parameters([], 0).names
+    for name, source in requested_parameters(argv, node.get_fully_qualified_name()):
+        if not node.has_parameter(name) and name not in also:
+            close = difflib.get_close_matches(name, declared, n=1)
+            hint = f"; did you mean '{close[0]}'?" if close else ''
+            raise InputError(f'{node.get_name()} has no such parameter (from {source}){hint}',
+                             where=f'parameter {name!r}')
+
+
 def _one_line(exc):
     """Return the first meaningful line of an rcl/rclpy error (no source locations)."""
     text = str(exc).replace('failed to initialize rcl: ', '').strip().splitlines()
@@ -289,11 +374,13 @@ def run(node_class, argv=None, prog=None):
     A refused argument or parameter (a missing or malformed params file, a ``-p`` rule without
     ``:=``, a wrong type or value) returns 2 after one line on stderr, without a traceback.
     """
+    global _run_argv
     argv = list(sys.argv if argv is None else argv)
     prog = prog or node_class.NODE_NAME
     context = _init(argv, prog)
     if context is None:
         return 2
+    _run_argv = argv
 
     stop_requested = []
 
@@ -308,6 +395,7 @@ def run(node_class, argv=None, prog=None):
     code = 0
     try:
         node = node_class(context=context)
+        check_known_parameters(node, argv)
         executor.add_node(node)
         while (not stop_requested and context.ok()
                and not getattr(node, 'finished', False)):

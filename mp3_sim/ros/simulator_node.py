@@ -127,6 +127,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                              "'use_sim_time'")
         self.params = Params(self)
         cfg = read_parameters(self.params)
+        self.params.check_unknown(also=('robot_description',))    # VisualPublisher's
         self.cfg = cfg
         if cfg['compiled']:
             self.get_logger().info('loading the compiled RK4 loop (a first start compiles it, '
