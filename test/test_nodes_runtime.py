@@ -416,3 +416,34 @@ def test_stamped_input_outside_lockstep_is_ignored(ros_context):
     assert np.array_equal(sim.core.u, before)
     sim.close()
     sim.destroy_node()
+
+
+def test_a_burst_that_overflows_the_queue_counts_what_it_lost(ros_context, executor):
+    """Lost inputs are the gaps in the publisher's sequence numbers: taken + lost = sent."""
+    from rclpy.node import Node
+    from std_msgs.msg import Float64
+
+    from mp3_sim.ros.node_common import INPUT_QOS
+
+    sim = _sim(ros_context, model='simplified', compiled=False, start_paused=True)
+    helper = Node('burst', namespace='/mp3', context=ros_context)
+    pub = helper.create_publisher(Float64, 'steering_torque', INPUT_QOS)
+    for n in (sim, helper):
+        executor.add_node(n)
+    assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    sent = 0
+    for chunk in (800, 1200, 700):    # the 1000-deep queue overflows on the second chunk
+        for _ in range(chunk):
+            sent += 1
+            pub.publish(Float64(data=0.001 * sent))
+        for _ in range(50):           # the simulator takes a few while the source pauses
+            executor.spin_once(timeout_sec=0.01)
+    assert spin_until(executor, lambda: sim.core.u[0] == pytest.approx(0.001 * sent),
+                      max_spins=5000, step=0.01)
+    for _ in range(50):
+        executor.spin_once(timeout_sec=0.01)
+    assert sim.lost > 0 and sim.received + sim.lost == sent, (sim.received, sim.lost)
+    values = sim.status()[2]
+    assert values['lost_inputs'] == str(sim.lost)
+    _close(executor, sim)
+    helper.destroy_node()

@@ -26,7 +26,8 @@ sensor-data QoS (best effort, keep last 10; see ``node_common.STATE_QOS``):
   every change: ``status[0].message`` is running, paused or stopped; values ``sim_time_s``,
   ``reason``, ``resets`` (count of ``~/reset`` calls: a change means a reset);
 - ``/diagnostics`` every ``diagnostics_period`` s and at every status change: status, reason,
-  inputs, dropped (bad values), lost (queue overflow) and stale inputs, overruns, target and
+  inputs, dropped (bad values), lost (gaps in the publishers' sequence numbers, see
+  :mod:`mp3_sim.input_loss`, plus any the middleware reports) and stale inputs, overruns, target and
   achieved real-time factor (WARN when it falls below 0.9 of the target), lockstep waits.
 
 Subscribes (reliable, keep last 1000) to ``steering_torque`` (std_msgs/Float64, N m),
@@ -93,6 +94,7 @@ from mp3_stability_interfaces.srv import Linearize
 from mp3_sim import operating_point
 from mp3_sim.model import Model
 from mp3_sim.errors import InputError
+from mp3_sim.input_loss import SequenceLossCounter
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS, Params,
                                      run, STATE_QOS)
 from mp3_sim.ros.interfaces import modal_analysis_message
@@ -145,7 +147,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         self.wheels = list(model.defn.tyre_labels)
         self._state_label = ','.join(self.core.layout.names())
         self.overruns = 0
-        self.lost = 0                    # input messages lost to a full queue (rmw event)
+        self.lost = 0                    # input messages lost (sequence gaps + rmw events)
         self.received = 0                # input messages taken (all three input topics)
         self.resets = 0
         self.stale = []                  # names of the inputs that timed out
@@ -208,13 +210,13 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
     def _create_interfaces(self):
         """Create the subscriptions, publishers and services of the module docstring."""
         lost = SubscriptionEventCallbacks(message_lost=self._on_lost)
-        for cls, topic, cb in ((Float64, 'steering_torque', self.on_torque),
-                               (Float64, 'drive_force', self.on_force),
-                               (WrenchStamped, 'input_stamped', self.on_stamped)):
-            self.create_subscription(cls, topic, cb, INPUT_QOS, event_callbacks=lost)
+        topics = [(Float64, 'steering_torque', self.on_torque),
+                  (Float64, 'drive_force', self.on_force),
+                  (WrenchStamped, 'input_stamped', self.on_stamped)]
         if self.core.model.nu > 2:      # a rider lean joint: rider_lean_torque (N m)
-            self.create_subscription(Float64, 'rider_lean_torque',
-                                     lambda msg: self._take(2, msg.data), INPUT_QOS,
+            topics.append((Float64, 'rider_lean_torque', lambda msg: self._take(2, msg.data)))
+        for cls, topic, cb in topics:
+            self.create_subscription(cls, topic, self._counted(topic, cb), INPUT_QOS,
                                      event_callbacks=lost)
         self.joint_pub = self.create_publisher(JointState, 'joint_states', STATE_QOS)
         self.state_pub = self.create_publisher(Float64MultiArray, 'model_state', STATE_QOS)
@@ -244,6 +246,17 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                 f'dropped {INPUT_NAMES[which]} {value!r} (non-finite '
                 f'or beyond {self.core.limits[which]:g}); dropped so far {self.core.dropped}; '
                 'keeping the last good input', throttle_duration_sec=1.0)
+
+    def _counted(self, topic, callback):
+        """Wrap an input callback: count the sequence-number gaps of ``topic`` as lost."""
+        counter = SequenceLossCounter()
+        name = self.resolve_topic_name(topic)
+
+        def with_info(msg, info):
+            self.lost += counter.add(info.get('publication_sequence_number'),
+                                     lambda: self.count_publishers(name))
+            callback(msg)
+        return with_info
 
     def _on_lost(self, info):
         """Count input messages the middleware reports lost (queue overflow)."""
