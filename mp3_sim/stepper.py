@@ -129,6 +129,16 @@ class Stepper:
         self.input_time = [None] * self.model.nu   # sim time (s) each input was last taken
         self.limit_passed = False    # True when the run stopped at a kept state (rules 3, 4)
 
+    def restart(self):
+        """Reset (:meth:`reset`) in a new stamp epoch: the time first moves on one chunk.
+
+        A running node's reset: its first state after the reset is stamped one publish
+        period after the last one before it, never with the same stamp, so that a consumer
+        pairing messages by stamp (joint_states with odom) cannot mix the two runs.
+        """
+        self.steps += self.chunk
+        self.reset()
+
     @property
     def t(self):
         """Simulated time (s): steps times dt, so it never goes back (reset keeps it)."""

@@ -447,3 +447,50 @@ def test_a_burst_that_overflows_the_queue_counts_what_it_lost(ros_context, execu
     assert values['lost_inputs'] == str(sim.lost)
     _close(executor, sim)
     helper.destroy_node()
+
+
+def _lockstep_resets(ctx, executor, ns, resets=10, every=2.0):
+    """Lockstep circle with a ~/reset every ``every`` s; return (torque per period, status)."""
+    sim = _sim(ctx, ns, real_time_factor=0.0, lockstep_inputs=['virtual_driver'],
+               initial_speed=CIRCLE['speed'])
+    drv = _driver(ctx, ns, use_sim_time=True, **CIRCLE)
+    for n in (sim, drv):
+        executor.add_node(n)
+    torques, done, steps = [], 0, sim.core.steps
+    t_next = every
+    while done <= resets and not sim.core.stopped and not sim.paused:
+        executor.spin_once(timeout_sec=1.0)
+        if sim.core.steps != steps:        # one publish period integrated
+            steps = sim.core.steps
+            torques.append((done, float(sim.core.u[0])))
+        if sim.core.t >= t_next - 1e-9:
+            if done < resets:
+                sim.on_reset(None, type('Resp', (), {})())
+            done += 1
+            t_next = sim.core.t + every
+    status = (sim.core.status, sim.core.reason, sim.paused)
+    _close(executor, sim, drv)
+    return torques, status
+
+
+def test_ten_resets_in_lockstep_repeat_the_start_up_transient(ros_context, executor):
+    """After each reset the start-up transient again, to 1e-6 N m; two runs bit-identical.
+
+    Before the reset started a new stamp epoch, the driver paired the last joint_states
+    before a reset with the first odometry after it (same stamp): each reset gave another
+    transient (and a saturated torque on a live graph).
+    """
+    runs = [_lockstep_resets(ros_context, executor, ns) for ns in ('/reset_a', '/reset_b')]
+    for torques, status in runs:
+        assert status == ('running', '', False), status
+        start = np.array([tq for k, tq in torques if k == 0])
+        for k in range(1, 11):
+            # the first period after a reset is the reset's own (its new stamp), then the
+            # transient of the start follows period by period
+            after = np.array([tq for j, tq in torques if j == k])[1:]
+            n = min(len(after), len(start)) - 1
+            assert n > 150, (k, n)
+            assert start.min() - 1e-9 <= after.min() and after.max() <= start.max() + 1e-9, k
+            gap = float(np.max(np.abs(after[:n] - start[:n])))
+            assert gap <= 1e-6, (k, gap)
+    assert runs[0][0] == runs[1][0]            # bit-identical torque sequences

@@ -392,8 +392,13 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
 
     # --- services -------------------------------------------------------------------------
     def on_reset(self, _req, resp):
-        """Service ``~/reset``: back to the initial trim (the clock keeps running)."""
-        self.core.reset()
+        """Service ``~/reset``: back to the initial trim (the clock keeps running).
+
+        The reset starts a new stamp epoch (:meth:`mp3_sim.stepper.Stepper.restart`): the
+        first state after it is one publish period later, never at the stamp of the last
+        state before it.
+        """
+        self.core.restart()
         self.resets += 1
         self._answers.clear()
         self.publish_status()     # first, so that the driver clears its loops before it answers
