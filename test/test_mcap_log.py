@@ -178,3 +178,50 @@ def test_topic_recorder_records_raw_messages(ros_context, executor, tmp_path):
     vals = [m.data for _t, _c, m in read_ros(tmp_path / 'rec.mcap')]
     assert vals == [float(i) for i in range(50)]
     node.destroy_node()
+
+
+@pytest.mark.ros
+def test_a_stalled_recorder_keeps_the_stamps_spacing(ros_context, executor, tmp_path):
+    """A batch taken at once (a recorder stall) is logged at the stamps, not at one time.
+
+    /clock and every type that starts with a Header carry their stamp as log time, so a replay
+    keeps the recorded spacing; a type without a stamp (Float64) gets the reception time.
+    """
+    import rclpy
+    from mcap.reader import make_reader
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import Float64
+
+    from mp3_analysis.ros.mcap_ros import log_time_ns, RosMcapLogger, starts_with_stamp
+    from mp3_analysis.ros.mcap_ros import TopicRecorder
+
+    assert starts_with_stamp('rosgraph_msgs/msg/Clock')
+    assert starts_with_stamp('sensor_msgs/msg/JointState')
+    assert not starts_with_stamp('std_msgs/msg/Float64')
+    assert not starts_with_stamp('tf2_msgs/msg/TFMessage')
+    node = rclpy.create_node('recorder', context=ros_context)
+    executor.add_node(node)
+    clock_pub = node.create_publisher(Clock, '/clock', 1000)
+    value_pub = node.create_publisher(Float64, '/value', 1000)
+    log = RosMcapLogger(tmp_path / 'stall.mcap')
+    rec = TopicRecorder(node, log, ['/clock', '/value'], discovery_period=0.1, qos_depth=1000)
+    assert spin_until(executor, lambda: len(rec.topics) == 2 and
+                      clock_pub.get_subscription_count() and value_pub.get_subscription_count())
+    t0 = node.get_clock().now().nanoseconds
+    stamps = [t0 + k * 10_000_000 for k in range(100)]       # 1 s of a 100 Hz clock
+    for ns in stamps:                                         # all sent while nobody spins
+        msg = Clock()
+        msg.clock.sec, msg.clock.nanosec = divmod(ns, 1_000_000_000)
+        clock_pub.publish(msg)
+        value_pub.publish(Float64(data=1.0))
+    assert spin_until(executor, lambda: rec.counts['/clock'] == 100
+                      and rec.counts['/value'] == 100, max_spins=4000, step=0.01)
+    rec.stop()
+    log.close()
+    with open(tmp_path / 'stall.mcap', 'rb') as fh:
+        times = {}
+        for _s, ch, m in make_reader(fh).iter_messages(log_time_order=False):
+            times.setdefault(ch.topic, []).append(m.log_time)
+    assert times['/clock'] == stamps                          # the spacing of the stamps
+    assert all(t >= t0 for t in times['/value'])              # reception times
+    assert log_time_ns('rosgraph_msgs/msg/Clock', b'\0\1\0\0' + bytes(8), 42) == 42   # unset

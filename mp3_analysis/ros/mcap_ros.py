@@ -7,12 +7,14 @@ message, serialized by ``rclpy.serialization``); :class:`TopicRecorder` records 
 running graph without deserializing. Both need rclpy, so they live in the outer layer.
 """
 
+import functools
 import importlib
+import struct
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
 
-from mp3_analysis.mcap_log import McapLogger, split_type
+from mp3_analysis.mcap_log import McapLogger, message_definition, split_type
 from mp3_sim.errors import InputError
 
 
@@ -23,6 +25,42 @@ def ros_type_name(msg_or_class):
     if len(parts) < 2 or parts[1] not in ('msg', 'srv', 'action'):
         raise TypeError(f'{cls.__module__}.{cls.__name__} is not a generated ROS message type')
     return f'{parts[0]}/{parts[1]}/{cls.__name__}'
+
+
+#: A stamp further than this from the recorder's clock is on another clock (a node without
+#: use_sim_time, or an unset stamp): the reception time is the log time then.
+STAMP_WINDOW_NS = 10_000_000_000
+
+
+@functools.lru_cache(maxsize=None)
+def starts_with_stamp(type_name):
+    """Return True when the first field of ``pkg/msg/Type`` is a Header or a Time.
+
+    Such a message's CDR bytes hold the stamp (int32 sec, uint32 nanosec) right after the
+    4-byte encapsulation header, so it is read without deserializing.
+    """
+    for raw in message_definition(type_name).splitlines():
+        line = raw.split('#', 1)[0].strip()
+        if line:
+            field_type = line.split()[0]
+            return field_type in ('Header', 'std_msgs/Header', 'std_msgs/msg/Header',
+                                  'builtin_interfaces/Time', 'builtin_interfaces/msg/Time')
+    return False
+
+
+def log_time_ns(type_name, data, now_ns):
+    """Log time (ns) of CDR bytes ``data`` received at ``now_ns`` on the recorder's clock.
+
+    The message's stamp where :func:`starts_with_stamp` and the stamp is within
+    ``STAMP_WINDOW_NS`` of ``now_ns``; ``now_ns`` otherwise.
+    """
+    if len(data) >= 12 and starts_with_stamp(type_name):
+        order = '<' if data[1] & 1 else '>'       # encapsulation: CDR_LE or CDR_BE
+        sec, nanosec = struct.unpack_from(order + 'iI', data, 4)
+        stamp = sec * 1_000_000_000 + nanosec
+        if stamp > 0 and abs(stamp - now_ns) <= STAMP_WINDOW_NS:
+            return stamp
+    return now_ns
 
 
 def message_class(type_name):
@@ -48,7 +86,11 @@ class TopicRecorder:
 
     ``TopicRecorder(node, logger, topics)`` subscribes with ``raw=True`` to each topic of
     ``topics`` (names, resolved against the node's namespace) as soon as the graph shows its
-    type, and writes every message with the node clock's time (ns) as log time. Topic types are
+    type, and writes every message with its log time (ns) from :func:`log_time_ns`: the
+    message's own stamp where its type starts with one (a Header or a Time: ``/clock``,
+    joint_states, odom, ...) and that stamp is on the node's clock, else the node clock at
+    reception. So a recorder that stalls (a batch of messages taken at once) keeps the
+    original spacing of the stamped topics, and a replay keeps their timing. Topic types are
     looked up every ``discovery_period`` seconds, so topics may appear later. ``types`` may map
     a name to a ``pkg/msg/Type`` to subscribe at once.
     """
@@ -88,8 +130,8 @@ class TopicRecorder:
         def callback(data, topic=topic, full=full):
             if self.logger.closed:
                 return
-            self.logger.write_ros_raw(topic, full, data,
-                                      self.node.get_clock().now().nanoseconds)
+            now = self.node.get_clock().now().nanoseconds
+            self.logger.write_ros_raw(topic, full, data, log_time_ns(full, data, now))
             self.counts[topic] += 1
 
         self._subs[topic] = self.node.create_subscription(cls, topic, callback,
