@@ -17,11 +17,15 @@ a left turn has positive yaw rate and negative roll.
 
 Design (cascade, outer loops slower than inner ones):
 
-1. Path -> curvature. Lateral offset e (m, positive to the left of the path) and heading
-   error h (rad) give the commanded curvature
+1. Path -> curvature. Lateral offset e (m, positive to the left of the path) and course
+   error h (rad: the direction of the rear contact's velocity, heading plus sideslip
+   ``atan2(v, u)``, against the path's tangent) give the commanded curvature
    ``k = k_path - 2 h / L - e / L^2`` with a preview length ``L = max(T v, L_min)``: the
    kinematics e' = v h, h' = v (k - k_path) then close with a double pole at -v / L, i.e.
-   a critically damped path loop of time constant T, whatever the speed.
+   a critically damped path loop of time constant T, whatever the speed. It is the course
+   and not the heading that makes e' = v h exact: in a steady turn the rear contact slips
+   sideways (v != 0), and a loop on the heading would settle where ``2 h / L`` balances
+   that slip angle, off the circle (+1.6 % on 20 m at 10 m/s).
 2. Curvature -> roll. Yaw-rate target r* = v k; the steady-turn relation of a point mass,
    ``tan(phi) = -v r* / g``, gives the roll reference, and an integral of the yaw-rate error
    (scaled by v / g, the local slope of that relation) absorbs what the point-mass relation
@@ -74,6 +78,8 @@ DEFAULTS = {
     'ki_roll': 0.3,         # integral of roll error, as a fraction of kp (1/s)
     'preview_time': 1.2,    # T (s): time constant of the path loop
     'preview_min': 3.0,     # L_min (m): keeps the path loop gentle at walking speed
+    'sideslip_time': 2.0,   # low-pass time constant of the sideslip in the course (s)
+    'sideslip_band': 0.5,   # |lateral offset| (m) within which the course is steered
     'ki_yaw': 0.3,          # integral of yaw-rate error -> roll reference (1/s), times v/g
     'kv': 1.5,              # speed error -> acceleration (1/s)
     'kiv': 0.4,             # integral of speed error -> acceleration (1/s^2)
@@ -202,6 +208,7 @@ class VirtualDriver:
         self._phi_ref = None
         self._int_yaw = 0.0
         self._int_speed = 0.0
+        self._beta = None
         self.last_acceleration = 0.0     # the speed reference's ramp rate (m/s^2)
         self.last = {}
 
@@ -213,7 +220,11 @@ class VirtualDriver:
         return tuple(float(np.interp(v, s['speed'], s[k])) for k in ('kp', 'kd', 'cs'))
 
     def path_error(self, pose):
-        """Return (lateral offset e (m, + left of the path), heading error (rad), curvature)."""
+        """Return (lateral offset e (m, + left of the path), angle error (rad), curvature).
+
+        ``pose`` = (x, y, angle): the angle error is that of ``pose[2]`` (the course, in
+        :meth:`command`) against the path's tangent.
+        """
         px, py, psi = (float(c) for c in pose[:3])
         if math.isinf(self.radius):
             return py, _wrap(psi), 0.0
@@ -248,7 +259,9 @@ class VirtualDriver:
         phi, phid, u, v_lat, r = vals
         speed = math.hypot(u, v_lat)
         v_ref, a_ref = self._speed_reference(speed, dt)
-        e, h, k_cmd = self._curvature_command(pose, speed)
+        # the path loop steers the course (the velocity's direction), not the heading
+        course = pose[2] + self._sideslip(u, v_lat, speed, dt)
+        e, h, k_cmd = self._curvature_command((pose[0], pose[1], course), speed)
         r_cmd = speed * k_cmd
         phi_ref = self._roll_reference(speed, r_cmd, r, dt, phi)
         tau = self._steering_torque(speed, phi - phi_ref, phid, ddot, dt)
@@ -257,6 +270,23 @@ class VirtualDriver:
         self.last = {'speed_ref': v_ref, 'lateral_error': e, 'heading_error': h,
                      'curvature_cmd': k_cmd, 'yaw_rate_cmd': r_cmd, 'roll_ref': phi_ref}
         return self._saturate(tau, force)
+
+    def _sideslip(self, u, v_lat, speed, dt):
+        """Sideslip of the rear contact, atan2(v, u) (rad), low-passed (``sideslip_time``).
+
+        The path loop needs its steady part (the slip of a turn); the raw value also carries
+        the steer and tyre oscillations, which the loop would feed back into the steering.
+        It is taken in once the vehicle is within ``sideslip_band`` of the path (0 before):
+        entering a turn from straight running, the compliant full models are on the edge of
+        a steer oscillation past the lock, and the entry stays the heading loop's.
+        """
+        near = abs(self.last.get('lateral_error', math.inf)) < self.gains['sideslip_band']
+        raw = math.atan2(v_lat, u) if speed > 0.1 and near else 0.0
+        if self._beta is None:
+            self._beta = 0.0
+        else:
+            self._beta += (raw - self._beta) * min(1.0, dt / self.gains['sideslip_time'])
+        return self._beta
 
     def _speed_reference(self, speed, dt):
         """Advance the speed reference (a ramp or a step); return (v_ref m/s, a_ref m/s^2)."""

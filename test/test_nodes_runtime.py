@@ -83,9 +83,11 @@ def test_lockstep_circle_stays_up_fits_the_radius_and_is_deterministic(ros_conte
         assert probe is not None and abs(probe[0] - 35.0) < 1e-9
         cx, cy, radius = _fit_circle(track)
         dist = np.hypot(track[:, 0] - cx, track[:, 1] - cy)
-        assert abs(radius - 20.0) <= 0.4, radius
-        assert np.all(np.abs(dist - 20.0) <= 0.4), (dist.min(), dist.max())
-        assert math.hypot(cx, cy - 20.0) < 0.4          # the circle tangent at the start
+        # within 0.5 % of the commanded 20 m (the driver steers the course, not the heading:
+        # on the heading it held 20.32 m)
+        assert abs(radius - 20.0) <= 0.1, radius
+        assert np.all(np.abs(dist - 20.0) <= 0.1), (dist.min(), dist.max())
+        assert math.hypot(cx, cy - 20.0) < 0.1          # the circle tangent at the start
         assert commands >= 4000                          # one answer per 10 ms period
     (_s, _t, probe_a, _c), (_s2, _t2, probe_b, _c2) = runs
     gap = float(np.max(np.abs(probe_a[1][:2] - probe_b[1][:2])))
