@@ -195,8 +195,9 @@ def test_executable_serves_a_running_simulator_executable():
     sim = subprocess.Popen([ros2_run_executable('simulator'), '--ros-args', '-p',
                             'model:=simplified', '-p', 'initial_speed:=8.0'],
                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    fox = subprocess.Popen([ros2_run_executable('foxglove'), '--ros-args', '-p',
-                            'model:=simplified', '-p', 'port:=0', '-p', 'rate:=20.0'],
+    # the bridge takes no vehicle or model: it asks the running simulator
+    fox = subprocess.Popen([ros2_run_executable('foxglove'), '--ros-args',
+                            '-p', 'port:=0', '-p', 'rate:=20.0'],
                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
         seen = wait_for_line(fox, 'foxglove: ws://')
@@ -216,3 +217,65 @@ def test_executable_serves_a_running_simulator_executable():
     assert len(transforms) == n_bodies and all(math.isfinite(v) for v in _numbers(transforms))
     assert len(got['/scene'][0]['entities']) == n_bodies
     assert all(math.isfinite(v) for v in _numbers(got['/scene'][0]['entities']))
+
+
+def test_bridge_without_parameters_follows_the_simulator_and_its_restart(ros_context,
+                                                                           executor):
+    """No parameters: the simulator's model is drawn, and another one after a restart."""
+    from rclpy.parameter import Parameter
+
+    from conftest import spin_until
+    from mp3_analysis.ros.foxglove_bridge import FoxgloveNode
+    from mp3_sim.ros.simulator_node import SimulatorNode
+
+    def sim_with(model):
+        return SimulatorNode(context=ros_context, parameter_overrides=[
+            Parameter('model', value=model), Parameter('real_time_factor', value=1.0),
+            Parameter('compiled', value=False)])
+
+    def served(port):
+        return asyncio.run(_receive(port, ['/tf', '/scene'], 1))
+
+    def spinning(action):
+        stop = threading.Event()
+
+        def spin():
+            while not stop.is_set():
+                executor.spin_once(timeout_sec=0.01)
+        spinner = threading.Thread(target=spin)
+        spinner.start()
+        try:
+            return action()
+        finally:
+            stop.set()
+            spinner.join()
+
+    sim = sim_with('simplified')
+    fox = FoxgloveNode(context=ros_context, parameter_overrides=[Parameter('port', value=0),
+                                                                 Parameter('rate', value=20.0)])
+    pinned = FoxgloveNode(context=ros_context, parameter_overrides=[
+        Parameter('port', value=0), Parameter('model', value='simplified')])
+    for n in (sim, fox, pinned):
+        executor.add_node(n)
+    try:
+        got = spinning(lambda: served(fox.port))
+        simplified = {b.name for b in sim.core.model.bodies()}
+        assert fox.model.name == sim.core.model.name
+        assert {t['childFrameId'] for t in got['/tf'][0]['transforms']} == simplified
+        assert {e['id'] for e in got['/scene'][0]['entities']} == simplified
+        executor.remove_node(sim)
+        sim.close()
+        sim.destroy_node()
+        sim = sim_with('full')                 # restarted with the other variant
+        executor.add_node(sim)
+        assert spin_until(executor, lambda: fox.model.name == sim.core.model.name,
+                          max_spins=2000)
+        got = spinning(lambda: served(fox.port))
+        full = {b.name for b in sim.core.model.bodies()}
+        assert {t['childFrameId'] for t in got['/tf'][0]['transforms']} == full
+        # an explicit model wins over the simulator's
+        assert spin_until(executor, lambda: pinned.model is not None, max_spins=400)
+        assert pinned.model.name.endswith('simplified') and pinned.explicit['model']
+    finally:
+        for n in (fox, pinned, sim):
+            n.close()

@@ -8,9 +8,9 @@ serves on ``ws://host:port`` (default ``ws://127.0.0.1:8765``; open it in Foxglo
 connection" -> Foxglove WebSocket):
 
 - ``/tf`` (foxglove.FrameTransforms): ``odom -> main_body -> every body``, the model's own
-  body poses (:func:`mp3_sim.visual.body_transforms` of the received state; the same vehicle
-  file, overrides and variant as the simulator, given as parameters like the driver's; a state
-  whose names do not match the model is refused with a warning);
+  body poses (:func:`mp3_sim.visual.body_transforms` of the received state, with the
+  simulator's vehicle file, overrides and variant: see "Configuration"; a state whose names do
+  not match the model is not drawn);
 - ``/scene`` (foxglove.SceneUpdate, once a second: the entities are frame-locked and never
   expire, so the repetition only serves clients that join later): an entity per body, the
   shapes of :func:`mp3_sim.visual.body_shapes` (wheels as cylinders, bodies as boxes of their
@@ -22,8 +22,17 @@ connection" -> Foxglove WebSocket):
 
 At most ``rate`` messages a second each (the latest state); a non-finite state is not sent.
 
-Parameters: ``vehicle``, ``overrides``, ``model`` (full | simplified), ``host``, ``port``
-(0: any free port; the one chosen is logged and kept in ``self.port``), ``rate`` (Hz).
+Configuration: with no parameters the bridge takes ``vehicle``, ``overrides`` and ``model``
+from the running simulator (its parameters, :class:`~mp3_analysis.ros.follow_simulator.
+SimulatorFollower`, node ``simulator`` in the bridge's namespace), and fetches them again when
+the simulator restarts (a new ``/robot_description``) or ``model_state`` stops fitting, so it
+follows a restart with another model. Explicit parameters win: a given ``vehicle`` (with its
+``overrides``) or ``model`` is kept whatever the simulator runs.
+
+Parameters: ``vehicle`` ('' = the simulator's), ``overrides`` (with an explicit ``vehicle``),
+``model`` ('' = the simulator's, full, simplified), ``simulator`` (the node followed),
+``host``, ``port`` (0: any free port; the one chosen is logged and kept in ``self.port``),
+``rate`` (Hz).
 """
 
 import math
@@ -38,6 +47,7 @@ from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray
 
 from mp3_analysis.mcap_visual import PLOTS
+from mp3_analysis.ros.follow_simulator import SimulatorFollower
 from mp3_sim.integrators import Layout
 from mp3_sim.model import Model
 from mp3_sim.net import wide_bind_warning
@@ -94,17 +104,22 @@ class FoxgloveNode(Node):
         kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
         super().__init__(self.NODE_NAME, **kwargs)
         p = Params(self)
-        vehicle = p.get('vehicle', 'mp3', str, lambda s: bool(s), 'a vehicle name or path')
-        overrides = p.get('overrides', [], 'str_list')
-        variant = p.get('model', 'full', str, one_of('full', 'simplified'), 'full, simplified')
+        self.explicit = {
+            'vehicle': p.get('vehicle', '', str, accepted="'' (the simulator's), a vehicle name "
+                             'or path'),
+            'overrides': p.get('overrides', [], 'str_list'),
+            'model': p.get('model', '', str, one_of('', 'full', 'simplified'),
+                           "'' (the simulator's), full, simplified")}
+        simulator = p.get('simulator', 'simulator', str, lambda s: bool(s), 'a node name')
         host = p.get('host', '127.0.0.1', str, lambda s: bool(s), 'an interface address')
         port = p.get('port', 8765, int, lambda x: 0 <= x <= 65535, '0 .. 65535')
         rate = p.get('rate', 30.0, float, positive, '> 0 Hz')
         p.check_unknown()
-        self.model = Model(load_vehicle(vehicle, overrides or None), variant, compiled=False)
-        self.layout = Layout(self.model)
-        self._names = self.layout.names()
-        self.shapes = body_shapes(self.model)
+        self.model, self._names, self.follower = None, None, None
+        if self.explicit['vehicle'] and self.explicit['model']:
+            self.configure(self.explicit['vehicle'], [], self.explicit['model'])
+        else:
+            self.follower = SimulatorFollower(self, simulator, self.configure)
         warning = wide_bind_warning('the foxglove bridge', host)
         if warning:
             self.get_logger().warn(warning)
@@ -119,13 +134,36 @@ class FoxgloveNode(Node):
         self.create_subscription(Float64MultiArray, 'model_state', self.on_state, STATE_QOS)
         self.create_subscription(Float64, 'steering_torque', self.on_torque, INPUT_QOS)
         self._timer = self.create_timer(1.0 / rate, self.tick)
-        self.get_logger().info(f'foxglove: ws://{host}:{self.port} for {vehicle} '
-                               f'{self.model.name}, {rate:g} Hz')
+        self.get_logger().info(f'foxglove: ws://{host}:{self.port}, {rate:g} Hz, for '
+                               + (self.model.name if self.model is not None else
+                                  f"the model of '{simulator}' (when it runs)"))
+
+    def configure(self, vehicle, overrides, variant):
+        """Build the model drawn from the simulator's configuration (explicit parameters win).
+
+        ``vehicle``, ``overrides`` and ``variant`` are the simulator's; the bridge's own
+        ``vehicle`` (with its ``overrides``) and ``model`` replace them where given.
+        """
+        if self.explicit['vehicle']:
+            vehicle, overrides = self.explicit['vehicle'], self.explicit['overrides']
+        variant = self.explicit['model'] or variant
+        self.model = Model(load_vehicle(vehicle, overrides or None), variant, compiled=False)
+        self.layout = Layout(self.model)
+        self._names = self.layout.names()
+        self.shapes = body_shapes(self.model)
+        self.state = None
+        self.get_logger().info(f'foxglove: drawing {vehicle} {self.model.name}'
+                               + (f' ({", ".join(overrides)})' if overrides else ''))
 
     def on_state(self, msg):
         """Keep the latest augmented state (refused when its names are not the model's)."""
         label = msg.layout.dim[0].label if msg.layout.dim else ''
+        if self._names is None:
+            return                        # not configured yet (the simulator is asked)
         if label.split(',') != self._names or len(msg.data) != len(self._names):
+            if self.follower is not None:
+                self.follower.request()   # a restarted simulator with another model
+                return
             self.get_logger().warn(
                 'model_state does not match this model (set vehicle, overrides and model as '
                 f'on the simulator); expected {len(self._names)} states',
@@ -141,7 +179,7 @@ class FoxgloveNode(Node):
     def tick(self):
         """Send the transforms, the scene and the plot values of the latest state."""
         state, self.state = self.state, None
-        if state is None or not np.all(np.isfinite(state)):
+        if state is None or self.model is None or not np.all(np.isfinite(state)):
             return
         t = self.get_clock().now().nanoseconds * 1e-9
         stamp = _timestamp(t)
@@ -161,6 +199,8 @@ class FoxgloveNode(Node):
     def close(self):
         """Stop the timer, the channels and the server."""
         self.destroy_timer(self._timer)
+        if self.follower is not None:
+            self.follower.close()
         for channel in [self.tf_channel, self.scene_channel, *self.plot_channels.values()]:
             channel.close()
         self.server.stop()

@@ -1,0 +1,78 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""Follow the running simulator's vehicle, overrides and model (for the ``foxglove`` bridge).
+
+:class:`SimulatorFollower` asks the simulator node for its parameters ``vehicle``,
+``overrides`` and ``model`` (rclpy's public :class:`~rclpy.parameter_client.AsyncParameterClient`)
+as soon as its parameter services are up, and again whenever it is told the configuration may
+have changed: a new ``/robot_description`` (every simulator start publishes its URDF, latched)
+or a ``model_state`` whose names do not fit (:meth:`SimulatorFollower.request`). Each new
+configuration goes to ``on_config(vehicle, overrides, model)``.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+from rclpy.parameter import parameter_value_to_python
+from rclpy.parameter_client import AsyncParameterClient
+from std_msgs.msg import String
+
+from mp3_sim.ros.node_common import LATCHED_QOS
+
+class SimulatorFollower:
+    """The simulator's (vehicle, overrides, model), fetched again when they may change."""
+
+    def __init__(self, node, simulator: str, on_config: Callable[[str, list, str], None],
+                 period: float = 0.5):
+        """Watch the simulator node ``simulator`` (relative names: the node's namespace)."""
+        self.node = node
+        self.on_config = on_config
+        self.client = AsyncParameterClient(node, simulator)
+        self.config = None               # the last (vehicle, overrides, model) handed on
+        self._wanted, self._pending, self._urdf = True, None, None
+        node.create_subscription(String, '/robot_description', self._on_description,
+                                 LATCHED_QOS)
+        self._timer = node.create_timer(period, self.poll)
+
+    def request(self) -> None:
+        """Fetch the parameters again at the next poll (the model may have changed)."""
+        self._wanted = True
+
+    def poll(self) -> None:
+        """Ask the simulator when a fetch is wanted and its parameter services are up."""
+        if self._wanted and self._pending is None and self.client.services_are_ready():
+            self._pending = self.client.get_parameters(['vehicle', 'model'])
+            self._pending.add_done_callback(self._on_vehicle_and_model)
+
+    def _on_vehicle_and_model(self, future) -> None:
+        resp = future.result()
+        values = [parameter_value_to_python(v) for v in resp.values] if resp else []
+        if len(values) != 2 or not all(values):
+            self._pending = None         # not (yet) a simulator of ours: ask again
+            return
+        # apart: an empty string array is declared without a value, and a request naming it
+        # gets no values at all (rclpy's parameter service)
+        self._pending = self.client.get_parameters(['overrides'])
+        self._pending.add_done_callback(
+            lambda f, v=values: self._on_overrides(f, str(v[0]), str(v[1])))
+
+    def _on_overrides(self, future, vehicle: str, model: str) -> None:
+        self._pending = None
+        resp = future.result()
+        values = [parameter_value_to_python(v) for v in resp.values] if resp else []
+        overrides = [str(o) for o in (values[0] or []) if str(o)] if values else []
+        self._wanted = False
+        config = (vehicle, overrides, model)
+        if config != self.config:
+            self.config = config
+            self.on_config(*config)
+
+    def _on_description(self, msg) -> None:
+        if msg.data != self._urdf:       # a (re)started simulator: maybe another model
+            self._urdf = msg.data
+            self._wanted = True
+
+    def close(self) -> None:
+        """Stop polling."""
+        self.node.destroy_timer(self._timer)
