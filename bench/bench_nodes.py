@@ -12,7 +12,14 @@ core); a real-time factor is the simulated time over the wall time. Measured:
   as-fast-as-possible (free-running) real-time factor;
 - lockstep with the virtual driver (``real_time_factor`` 0, ``lockstep_inputs``): simulated
   seconds per wall second of the closed loop;
-- a paused simulator executable (its own process): CPU (near zero: no stepping timer runs).
+- a paused simulator executable (its own process): CPU (near zero: no stepping timer runs);
+- the default simulator executable (no parameter: full model, compiled loop, real time, /tf
+  at 100 Hz), its own process as a user starts it: CPU over ``DEFAULT_WALL`` s (user + system
+  time of the process from /proc, all its threads: rclpy, Fast DDS). Where the time goes,
+  from a profile of the node: the compiled RK4 chunks, the model outputs (evaluated once per
+  publish and shared by joint_states, the tyre wrenches and /tf), the /tf poses, and rclpy's
+  executor (it rebuilds its wait set on every spin) and publishing; the state messages are
+  built once and updated in place.
 """
 
 import os
@@ -25,6 +32,7 @@ from bench.harness import report
 
 WALL = 3.0     # s of wall time per measurement
 IDLE_WALL = 5.0    # s of wall time over which the paused process's CPU is measured
+DEFAULT_WALL = 30.0    # s of wall time over which the default simulator's CPU is measured
 
 
 def _node(ctx, variant, rtf):
@@ -105,26 +113,36 @@ def run(args):
     report('lockstep simulator + virtual driver (full, circle 20 m)', 1.0 / max(speed, 1e-9),
            extra=f'{speed:.2f} s of sim per wall s, CPU '
                  f'{100 * statistics.median(r[0] for r in runs):.0f} %, {status}')
-    cpu = statistics.median(_paused_process_cpu() for _ in range(repeat))
+    cpu = statistics.median(_process_cpu([], IDLE_WALL) for _ in range(repeat))
     report('paused simulator executable, CPU', cpu, unit='',
            extra=f'CPU {100 * cpu:.2f} % of a core (its own process, {IDLE_WALL:g} s)')
+    cpu = statistics.median(_process_cpu(None, DEFAULT_WALL)
+                            for _ in range(repeat))
+    report('default simulator executable at real time, CPU', cpu, unit='',
+           extra=f'CPU {100 * cpu:.1f} % of a core (its own process, '
+                 f'{DEFAULT_WALL:g} s, load average {os.getloadavg()[0]:.1f})')
     _variants(repeat)
 
 
-def _paused_process_cpu():
-    """CPU fraction of a paused ``simulator`` process (user + system time from /proc)."""
+def _process_cpu(ros_args, wall):
+    """CPU fraction of a ``simulator`` process over ``wall`` s (user + system, /proc).
+
+    ``ros_args`` None: no argument at all (the default simulator); [] : paused.
+    """
     from ament_index_python.packages import get_package_prefix
 
     exe = os.path.join(get_package_prefix('mp3_stability'), 'lib', 'mp3_stability', 'simulator')
-    proc = subprocess.Popen([exe, '--ros-args', '-p', 'start_paused:=true'],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    argv = [exe] if ros_args is None else [exe, '--ros-args', '-p', 'start_paused:=true',
+                                           *ros_args]
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
     try:
         for line in proc.stderr:
             if 'simulator: mp3' in line:
                 break
-        time.sleep(1.0)
+        time.sleep(2.0)               # past the start-up (the first publishes, discovery)
         c0, w0 = _process_seconds(proc.pid), time.monotonic()
-        time.sleep(IDLE_WALL)
+        time.sleep(wall)
         return (_process_seconds(proc.pid) - c0) / (time.monotonic() - w0)
     finally:
         proc.send_signal(signal.SIGINT)

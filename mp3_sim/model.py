@@ -283,7 +283,7 @@ class Model:
         return 0.5 * float(self.vehicle.get(f'{key}.stiffness')) * stroke ** 2
 
     # ---- bodies ----------------------------------------------------------------------
-    def body_poses(self, x, z=None, pose=None, u=(0.0, 0.0)):
+    def body_poses(self, x, z=None, pose=None, u=(0.0, 0.0), q_full=None):
         """Ground pose of every body, from the same kinematics the equations use.
 
         Parameters
@@ -299,6 +299,9 @@ class Model:
             ``Layout.pose_names``). Missing ones are 0 (rear contact at the origin, heading x).
         u : array_like (2,), optional
             Inputs (they do not move the bodies).
+        q_full : array_like, optional
+            ``outputs(x, z, u)['q_full']`` when the caller has it already (saves evaluating
+            the outputs again: the simulator publishes both at 100 Hz).
 
         Returns
         -------
@@ -308,7 +311,9 @@ class Model:
             body -> ground, the wheel's spin included).
         """
         definition = self.definition
-        q_full = np.array(self.outputs(x, z, u)['q_full'], float).ravel()
+        if q_full is None:
+            q_full = self.outputs(x, z, u)['q_full']
+        q_full = np.array(q_full, float).ravel()
         for name, value in self._pose_values(pose).items():
             q_full[definition.coords_full.index(name)] = value
         positions, rotations = (np.array(a) for a in

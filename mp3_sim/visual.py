@@ -68,7 +68,7 @@ def fixed_bodies(model):
             if name != ROOT and frame == frames.get(ROOT)]
 
 
-def body_transforms(model, state):
+def body_transforms(model, state, q_full=None):
     """Return the frame tree of the module docstring at an augmented state.
 
     Parameters
@@ -76,6 +76,9 @@ def body_transforms(model, state):
     model : mp3_sim.model.Model
     state : array_like, shape (Layout(model).size,)
         Augmented state (pose, model state, contact loads; :class:`mp3_sim.integrators.Layout`).
+    q_full : array_like, optional
+        The model's ``q_full`` output at ``state`` when already evaluated
+        (:meth:`mp3_sim.model.Model.body_poses`).
 
     Returns
     -------
@@ -83,7 +86,7 @@ def body_transforms(model, state):
         ``odom -> main_body`` first, then ``main_body -> body`` in the model's body order.
     """
     pose, x, z = _layout(model).split(np.asarray(state, float))
-    poses = model.body_poses(x, z if model.nz else None, pose=pose)
+    poses = model.body_poses(x, z if model.nz else None, pose=pose, q_full=q_full)
     return transforms_from_poses(poses)
 
 

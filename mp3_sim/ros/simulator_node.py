@@ -27,8 +27,9 @@ sensor-data QoS (best effort, keep last 10; see ``node_common.STATE_QOS``):
   ``reason``, ``resets`` (count of ``~/reset`` calls: a change means a reset);
 - ``/diagnostics`` every ``diagnostics_period`` s and at every status change: status, reason,
   inputs, dropped (bad values), lost (gaps in the publishers' sequence numbers, see
-  :mod:`mp3_sim.input_loss`, plus any the middleware reports) and stale inputs, overruns, target and
-  achieved real-time factor (WARN when it falls below 0.9 of the target), lockstep waits.
+  :mod:`mp3_sim.input_loss`, plus any the middleware reports) and stale inputs, overruns,
+  target and achieved real-time factor (WARN when it falls below 0.9 of the target),
+  lockstep waits.
 
 Subscribes (reliable, keep last 1000) to ``steering_torque`` (std_msgs/Float64, N m),
 ``drive_force`` (std_msgs/Float64, N), for a vehicle with a rider lean joint
@@ -157,6 +158,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         self._rtf_mark = None            # (wall, sim time) at the last diagnostics
         self.achieved_rtf = math.nan
         self._timer = self._watchdog = None
+        self._odom, self._wrenches = None, {}     # messages reused at every publish
         self._create_interfaces()
         self.visual = VisualPublisher(self, model)    # 3D: /robot_description, /tf
         self._diag_timer = self.create_timer(cfg['diagnostics_period'],
@@ -355,7 +357,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                         velocity=[float(v) for v in qd])
         js.header.stamp = stamp
         self.joint_pub.publish(js)
-        self.visual.publish(core.state, stamp)
+        self.visual.publish(core.state, stamp, out['q_full'])
         arr = Float64MultiArray(data=[float(v) for v in core.state])
         arr.layout.dim = [MultiArrayDimension(label=self._state_label, size=len(core.state),
                                               stride=len(core.state))]
@@ -366,9 +368,11 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                                                                 'mz')]
             if not all(math.isfinite(v) for v in vals):
                 continue
-            msg = WrenchStamped()
+            msg = self._wrenches.get(w)
+            if msg is None:           # built once: nested rclpy messages are slow to build
+                msg = self._wrenches[w] = WrenchStamped()
+                msg.header.frame_id = f'{w}_contact'
             msg.header.stamp = stamp
-            msg.header.frame_id = f'{w}_contact'
             f, t = msg.wrench.force, msg.wrench.torque
             f.x, f.y, f.z, t.x, t.y, t.z = vals
             pub.publish(msg)
@@ -377,10 +381,12 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         """nav_msgs/Odometry of the rear contact: pose from x, y, yaw, roll; body twist."""
         core = self.core
         pose = core.parts()[0]
-        od = Odometry()
+        if self._odom is None:        # built once, then updated in place
+            self._odom = Odometry()
+            self._odom.header.frame_id = 'odom'
+            self._odom.child_frame_id = 'base_link'
+        od = self._odom
         od.header.stamp = stamp
-        od.header.frame_id = 'odom'
-        od.child_frame_id = 'base_link'
         od.pose.pose.position.x, od.pose.pose.position.y = float(pose[0]), float(pose[1])
         qx, qy, qz, qw = _quaternion(core.value('phi'), float(pose[2]))
         o = od.pose.pose.orientation

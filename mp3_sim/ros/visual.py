@@ -52,14 +52,36 @@ class VisualPublisher:
         self._static_sent = False
         self._tf_pub = node.create_publisher(TFMessage, '/tf', 100)
         self._static_pub = node.create_publisher(TFMessage, '/tf_static', LATCHED)
+        self._messages = {}               # child frame -> its TransformStamped, reused
+        self._moving = TFMessage()
 
-    def publish(self, state, stamp):
-        """Publish ``/tf`` (and ``/tf_static`` the first time) at an augmented ``state``."""
+    def publish(self, state, stamp, q_full=None):
+        """Publish ``/tf`` (and ``/tf_static`` the first time) at an augmented ``state``.
+
+        ``q_full``: the model's ``q_full`` output there, when the caller has it.
+
+        The TransformStamped messages are built once per child frame and then updated in
+        place: building ~17 nested rclpy messages at 100 Hz was the largest share of the
+        simulator's publishing time.
+        """
         moving, fixed = [], []
-        for tf in body_transforms(self.model, state):
-            (fixed if tf.child in self._fixed else moving).append(transform_message(tf, stamp))
+        for tf in body_transforms(self.model, state, q_full):
+            msg = self._messages.get(tf.child)
+            if msg is None:
+                msg = self._messages[tf.child] = transform_message(tf, stamp)
+            else:
+                _update(msg, tf, stamp)
+            (fixed if tf.child in self._fixed else moving).append(msg)
         if not self._static_sent:
             self._static_pub.publish(TFMessage(transforms=fixed))
             self._static_sent = True
-        self._tf_pub.publish(TFMessage(transforms=moving))
+        self._moving.transforms = moving
+        self._tf_pub.publish(self._moving)
 
+
+def _update(msg, tf, stamp):
+    """Set the stamp and the pose of ``tf`` on an existing TransformStamped ``msg``."""
+    msg.header.stamp = stamp
+    t, r = msg.transform.translation, msg.transform.rotation
+    t.x, t.y, t.z = (float(v) for v in tf.translation)
+    r.x, r.y, r.z, r.w = (float(v) for v in tf.rotation)
