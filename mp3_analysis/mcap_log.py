@@ -38,6 +38,8 @@ import sys
 from mcap.writer import CompressionType, Writer
 # The CDR encoder that mcap_ros2's own writer uses; it works from the .msg text alone, so the
 # core writes ROS messages without rclpy (mcap-ros2-support is pinned in requirements.txt).
+# Private module: mcap-ros2-support's public API offers it only through its Writer, which owns
+# the mcap writer (and so the chunking and crash-safety of McapLogger); pinned for that reason.
 from mcap_ros2._dynamic import serialize_dynamic
 import yaml
 

@@ -21,6 +21,9 @@ import sys
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                  ParameterType, SetParametersResult)
 import rclpy
+# Private module, no public alias: rclpy raises RCLError (a RuntimeError) for rcl failures but
+# defines it only in its extension (since ros2/rclpy#478); catching RuntimeError instead would
+# turn programming errors into one-line 'bad input' exits.
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.context import Context
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
@@ -129,6 +132,9 @@ class Params:
                 desc.floating_point_range = [rng]
             else:
                 desc.integer_range = [rng]
+        # Private attribute: rclpy has no public way to read a node's override before the
+        # parameter is declared (get_parameter needs a declared one), and declaring first
+        # would refuse a mistyped override with rclpy's multi-line error instead of ours.
         overrides = self.node._parameter_overrides    # checked and typed before declare
         value = self.checked(name, overrides[name].value if name in overrides else default)
         if name in overrides and overrides[name].type_ != _PARAM_TYPES_PY[kind]:
