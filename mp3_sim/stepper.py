@@ -156,6 +156,16 @@ class Stepper:
         self.limit_passed = False    # True when the run stopped at a kept state (rules 3-5)
         self._event_values = [float(event(self.t, self.state)) for event in self.events]
 
+    def restart(self):
+        """Reset (:meth:`reset`) in a new stamp epoch: the time first moves on one chunk.
+
+        A running node's reset: its first state after the reset is stamped one publish
+        period after the last one before it, never with the same stamp, so that a consumer
+        pairing messages by stamp (joint_states with odom) cannot mix the two runs.
+        """
+        self.steps += self.chunk
+        self.reset()
+
     @property
     def t(self):
         """Simulated time (s): steps times dt, so it never goes back (reset keeps it)."""

@@ -83,9 +83,11 @@ def test_lockstep_circle_stays_up_fits_the_radius_and_is_deterministic(ros_conte
         assert probe is not None and abs(probe[0] - 35.0) < 1e-9
         cx, cy, radius = _fit_circle(track)
         dist = np.hypot(track[:, 0] - cx, track[:, 1] - cy)
-        assert abs(radius - 20.0) <= 0.4, radius
-        assert np.all(np.abs(dist - 20.0) <= 0.4), (dist.min(), dist.max())
-        assert math.hypot(cx, cy - 20.0) < 0.4          # the circle tangent at the start
+        # within 0.5 % of the commanded 20 m (the driver steers the course, not the heading:
+        # on the heading it held 20.32 m)
+        assert abs(radius - 20.0) <= 0.1, radius
+        assert np.all(np.abs(dist - 20.0) <= 0.1), (dist.min(), dist.max())
+        assert math.hypot(cx, cy - 20.0) < 0.1          # the circle tangent at the start
         assert commands >= 4000                          # one answer per 10 ms period
     (_s, _t, probe_a, _c), (_s2, _t2, probe_b, _c2) = runs
     gap = float(np.max(np.abs(probe_a[1][:2] - probe_b[1][:2])))
@@ -416,3 +418,81 @@ def test_stamped_input_outside_lockstep_is_ignored(ros_context):
     assert np.array_equal(sim.core.u, before)
     sim.close()
     sim.destroy_node()
+
+
+def test_a_burst_that_overflows_the_queue_counts_what_it_lost(ros_context, executor):
+    """Lost inputs are the gaps in the publisher's sequence numbers: taken + lost = sent."""
+    from rclpy.node import Node
+    from std_msgs.msg import Float64
+
+    from mp3_sim.ros.node_common import INPUT_QOS
+
+    sim = _sim(ros_context, model='simplified', compiled=False, start_paused=True)
+    helper = Node('burst', namespace='/mp3', context=ros_context)
+    pub = helper.create_publisher(Float64, 'steering_torque', INPUT_QOS)
+    for n in (sim, helper):
+        executor.add_node(n)
+    assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    sent = 0
+    for chunk in (800, 1200, 700):    # the 1000-deep queue overflows on the second chunk
+        for _ in range(chunk):
+            sent += 1
+            pub.publish(Float64(data=0.001 * sent))
+        for _ in range(50):           # the simulator takes a few while the source pauses
+            executor.spin_once(timeout_sec=0.01)
+    assert spin_until(executor, lambda: sim.core.u[0] == pytest.approx(0.001 * sent),
+                      max_spins=5000, step=0.01)
+    for _ in range(50):
+        executor.spin_once(timeout_sec=0.01)
+    assert sim.lost > 0 and sim.received + sim.lost == sent, (sim.received, sim.lost)
+    values = sim.status()[2]
+    assert values['lost_inputs'] == str(sim.lost)
+    _close(executor, sim)
+    helper.destroy_node()
+
+
+def _lockstep_resets(ctx, executor, ns, resets=10, every=2.0):
+    """Lockstep circle with a ~/reset every ``every`` s; return (torque per period, status)."""
+    sim = _sim(ctx, ns, real_time_factor=0.0, lockstep_inputs=['virtual_driver'],
+               initial_speed=CIRCLE['speed'])
+    drv = _driver(ctx, ns, use_sim_time=True, **CIRCLE)
+    for n in (sim, drv):
+        executor.add_node(n)
+    torques, done, steps = [], 0, sim.core.steps
+    t_next = every
+    while done <= resets and not sim.core.stopped and not sim.paused:
+        executor.spin_once(timeout_sec=1.0)
+        if sim.core.steps != steps:        # one publish period integrated
+            steps = sim.core.steps
+            torques.append((done, float(sim.core.u[0])))
+        if sim.core.t >= t_next - 1e-9:
+            if done < resets:
+                sim.on_reset(None, type('Resp', (), {})())
+            done += 1
+            t_next = sim.core.t + every
+    status = (sim.core.status, sim.core.reason, sim.paused)
+    _close(executor, sim, drv)
+    return torques, status
+
+
+def test_ten_resets_in_lockstep_repeat_the_start_up_transient(ros_context, executor):
+    """After each reset the start-up transient again, to 1e-6 N m; two runs bit-identical.
+
+    Before the reset started a new stamp epoch, the driver paired the last joint_states
+    before a reset with the first odometry after it (same stamp): each reset gave another
+    transient (and a saturated torque on a live graph).
+    """
+    runs = [_lockstep_resets(ros_context, executor, ns) for ns in ('/reset_a', '/reset_b')]
+    for torques, status in runs:
+        assert status == ('running', '', False), status
+        start = np.array([tq for k, tq in torques if k == 0])
+        for k in range(1, 11):
+            # the first period after a reset is the reset's own (its new stamp), then the
+            # transient of the start follows period by period
+            after = np.array([tq for j, tq in torques if j == k])[1:]
+            n = min(len(after), len(start)) - 1
+            assert n > 150, (k, n)
+            assert start.min() - 1e-9 <= after.min() and after.max() <= start.max() + 1e-9, k
+            gap = float(np.max(np.abs(after[:n] - start[:n])))
+            assert gap <= 1e-6, (k, gap)
+    assert runs[0][0] == runs[1][0]            # bit-identical torque sequences

@@ -40,7 +40,8 @@ ROSDEP_KEYS = {
 OPTIONAL = {'control': 'mp3_sim/state_space.py (Linearization.to_statespace)'}
 ROS_PACKAGES = {'rclpy', 'rcl_interfaces', 'builtin_interfaces', 'std_msgs', 'sensor_msgs',
                 'geometry_msgs', 'nav_msgs', 'std_srvs', 'rosgraph_msgs', 'diagnostic_msgs',
-                'ament_index_python', 'visualization_msgs', 'tf2_msgs'}
+                'ament_index_python', 'visualization_msgs', 'tf2_msgs',
+                'mp3_stability_interfaces'}
 
 
 def _declared(*tags):

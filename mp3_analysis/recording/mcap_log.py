@@ -38,10 +38,13 @@ import sys
 from mcap.writer import CompressionType, Writer
 # The CDR encoder that mcap_ros2's own writer uses; it works from the .msg text alone, so the
 # core writes ROS messages without rclpy (mcap-ros2-support is pinned in requirements.txt).
+# Private module: mcap-ros2-support's public API offers it only through its Writer, which owns
+# the mcap writer (and so the chunking and crash-safety of McapLogger); pinned for that reason.
 from mcap_ros2._dynamic import serialize_dynamic
 import yaml
 
 from mp3_sim.errors import InputError
+from mp3_sim.message_types import split_type
 
 PROFILE = 'ros2'
 LIBRARY = 'mp3_stability mcap_log'
@@ -70,16 +73,6 @@ _BUILTIN_TYPES = frozenset((
     'bool', 'byte', 'char', 'float32', 'float64', 'int8', 'uint8', 'int16', 'uint16', 'int32',
     'uint32', 'int64', 'uint64', 'string', 'wstring', 'time', 'duration'))
 _TYPE_RE = re.compile(r'^([A-Za-z][A-Za-z0-9_]*(?:/[A-Za-z][A-Za-z0-9_]*){0,2})')
-
-
-def split_type(type_name):
-    """Split ``pkg/msg/Type`` or ``pkg/Type`` into (pkg, Type)."""
-    parts = type_name.split('/')
-    if len(parts) == 3 and parts[1] == 'msg':
-        return parts[0], parts[2]
-    if len(parts) == 2:
-        return parts[0], parts[1]
-    raise InputError(f'not a ROS message type name: {type_name!r} (expected pkg/msg/Type)')
 
 
 def _share_dirs():

@@ -30,10 +30,10 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 
-from mp3_analysis.ros.mcap_ros import message_class
 from mp3_driver.replay import parse_remaps, Player
 from mp3_sim.errors import InputError
-from mp3_sim.ros.node_common import DEFAULT_NAMESPACE, non_negative, Params, positive, run
+from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, message_class, non_negative, Params,
+                                     positive, run)
 
 
 def _installed(type_name):
@@ -66,6 +66,7 @@ class ReplayNode(Node):
         period = p.get('tick_period', 0.001, float, lambda x: 1e-4 <= x <= 1.0,
                        '1e-4 .. 1 s', 'send period (s)')
         depth = p.get('qos_depth', 1000, int, positive, '> 0')
+        p.check_unknown()
         self.player = Player(path, topics, remap, rate, loop)
         if not topics:       # all topics: leave out those whose type is not installed here
             missing = [t for t in self.player.topics

@@ -26,8 +26,10 @@ sensor-data QoS (best effort, keep last 10; see ``node_common.STATE_QOS``):
   every change: ``status[0].message`` is running, paused or stopped; values ``sim_time_s``,
   ``reason``, ``resets`` (count of ``~/reset`` calls: a change means a reset);
 - ``/diagnostics`` every ``diagnostics_period`` s and at every status change: status, reason,
-  inputs, dropped (bad values), lost (queue overflow) and stale inputs, overruns, target and
-  achieved real-time factor (WARN when it falls below 0.9 of the target), lockstep waits.
+  inputs, dropped (bad values), lost (gaps in the publishers' sequence numbers, see
+  :mod:`mp3_sim.input_loss`, plus any the middleware reports) and stale inputs, overruns,
+  target and achieved real-time factor (WARN when it falls below 0.9 of the target),
+  lockstep waits.
 
 Subscribes (reliable, keep last 1000) to ``steering_torque`` (std_msgs/Float64, N m),
 ``drive_force`` (std_msgs/Float64, N), for a vehicle with a rider lean joint
@@ -55,7 +57,9 @@ Time modes:
 
 Paused or stopped, no timer runs (no CPU). Services: ``~/reset`` (std_srvs/Trigger: back to
 the initial trim; the clock keeps running), ``~/pause`` (std_srvs/SetBool: true pauses),
-``~/linearize`` (std_srvs/Trigger: JSON in ``message``, see :meth:`SimulatorNode.linearize_json`).
+``~/linearize`` (mp3_stability_interfaces/srv/Linearize: at the current state or at the steady
+state of a speed and radius, eigenvalues with mode names, A and B on request; see
+:meth:`SimulatorNode.on_linearize`).
 
 Parameters (``config/ros/simulator.yaml``; table in ``docs/contracts.md``): read-only
 ``vehicle``, ``overrides``, ``model``, ``dt``, ``publish_rate``, ``initial_speed``,
@@ -71,7 +75,6 @@ ERROR, with reason and time) is published, integration halts, and ``~/reset`` st
 Nothing non-finite is ever integrated or published.
 """
 
-import json
 import math
 import time
 
@@ -87,11 +90,16 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension
 from std_srvs.srv import SetBool, Trigger
 
-from mp3_analysis.live_linearization import linearize_report
+from mp3_stability_interfaces.srv import Linearize
+
+from mp3_sim import operating_point
 from mp3_sim.model import Model
 from mp3_sim.errors import InputError
+from mp3_sim.input_loss import SequenceLossCounter
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS, Params,
                                      run, STATE_QOS)
+from mp3_sim.ros.interfaces import modal_analysis_message
+from mp3_sim.modes import name_roots
 from mp3_sim.ros.simulator_diagnostics import DiagnosticsMixin
 from mp3_sim.ros.simulator_lockstep import LockstepMixin
 from mp3_sim.ros.simulator_params import read_parameters
@@ -122,6 +130,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                              "'use_sim_time'")
         self.params = Params(self)
         cfg = read_parameters(self.params)
+        self.params.check_unknown(also=('robot_description',))    # VisualPublisher's
         self.cfg = cfg
         if cfg['compiled']:
             self.get_logger().info('loading the compiled RK4 loop (a first start compiles it, '
@@ -139,7 +148,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         self.wheels = list(model.defn.tyre_labels)
         self._state_label = ','.join(self.core.layout.names())
         self.overruns = 0
-        self.lost = 0                    # input messages lost to a full queue (rmw event)
+        self.lost = 0                    # input messages lost (sequence gaps + rmw events)
         self.received = 0                # input messages taken (all three input topics)
         self.resets = 0
         self.stale = []                  # names of the inputs that timed out
@@ -149,6 +158,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         self._rtf_mark = None            # (wall, sim time) at the last diagnostics
         self.achieved_rtf = math.nan
         self._timer = self._watchdog = None
+        self._odom, self._wrenches = None, {}     # messages reused at every publish
         self._create_interfaces()
         self.visual = VisualPublisher(self, model)    # 3D: /robot_description, /tf
         self._diag_timer = self.create_timer(cfg['diagnostics_period'],
@@ -202,13 +212,13 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
     def _create_interfaces(self):
         """Create the subscriptions, publishers and services of the module docstring."""
         lost = SubscriptionEventCallbacks(message_lost=self._on_lost)
-        for cls, topic, cb in ((Float64, 'steering_torque', self.on_torque),
-                               (Float64, 'drive_force', self.on_force),
-                               (WrenchStamped, 'input_stamped', self.on_stamped)):
-            self.create_subscription(cls, topic, cb, INPUT_QOS, event_callbacks=lost)
+        topics = [(Float64, 'steering_torque', self.on_torque),
+                  (Float64, 'drive_force', self.on_force),
+                  (WrenchStamped, 'input_stamped', self.on_stamped)]
         if self.core.model.nu > 2:      # a rider lean joint: rider_lean_torque (N m)
-            self.create_subscription(Float64, 'rider_lean_torque',
-                                     lambda msg: self._take(2, msg.data), INPUT_QOS,
+            topics.append((Float64, 'rider_lean_torque', lambda msg: self._take(2, msg.data)))
+        for cls, topic, cb in topics:
+            self.create_subscription(cls, topic, self._counted(topic, cb), INPUT_QOS,
                                      event_callbacks=lost)
         self.joint_pub = self.create_publisher(JointState, 'joint_states', STATE_QOS)
         self.state_pub = self.create_publisher(Float64MultiArray, 'model_state', STATE_QOS)
@@ -220,7 +230,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)
         self.create_service(Trigger, '~/reset', self.on_reset)
         self.create_service(SetBool, '~/pause', self.on_pause)
-        self.create_service(Trigger, '~/linearize', self.on_linearize)
+        self.create_service(Linearize, '~/linearize', self.on_linearize)
 
     # --- inputs ---------------------------------------------------------------------------
     def on_torque(self, msg):
@@ -238,6 +248,17 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                 f'dropped {INPUT_NAMES[which]} {value!r} (non-finite '
                 f'or beyond {self.core.limits[which]:g}); dropped so far {self.core.dropped}; '
                 'keeping the last good input', throttle_duration_sec=1.0)
+
+    def _counted(self, topic, callback):
+        """Wrap an input callback: count the sequence-number gaps of ``topic`` as lost."""
+        counter = SequenceLossCounter()
+        name = self.resolve_topic_name(topic)
+
+        def with_info(msg, info):
+            self.lost += counter.add(info.get('publication_sequence_number'),
+                                     lambda: self.count_publishers(name))
+            callback(msg)
+        return with_info
 
     def _on_lost(self, info):
         """Count input messages the middleware reports lost (queue overflow)."""
@@ -336,7 +357,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                         velocity=[float(v) for v in qd])
         js.header.stamp = stamp
         self.joint_pub.publish(js)
-        self.visual.publish(core.state, stamp)
+        self.visual.publish(core.state, stamp, out['q_full'])
         arr = Float64MultiArray(data=[float(v) for v in core.state])
         arr.layout.dim = [MultiArrayDimension(label=self._state_label, size=len(core.state),
                                               stride=len(core.state))]
@@ -347,9 +368,11 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                                                                 'mz')]
             if not all(math.isfinite(v) for v in vals):
                 continue
-            msg = WrenchStamped()
+            msg = self._wrenches.get(w)
+            if msg is None:           # built once: nested rclpy messages are slow to build
+                msg = self._wrenches[w] = WrenchStamped()
+                msg.header.frame_id = f'{w}_contact'
             msg.header.stamp = stamp
-            msg.header.frame_id = f'{w}_contact'
             f, t = msg.wrench.force, msg.wrench.torque
             f.x, f.y, f.z, t.x, t.y, t.z = vals
             pub.publish(msg)
@@ -358,10 +381,12 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         """nav_msgs/Odometry of the rear contact: pose from x, y, yaw, roll; body twist."""
         core = self.core
         pose = core.parts()[0]
-        od = Odometry()
+        if self._odom is None:        # built once, then updated in place
+            self._odom = Odometry()
+            self._odom.header.frame_id = 'odom'
+            self._odom.child_frame_id = 'base_link'
+        od = self._odom
         od.header.stamp = stamp
-        od.header.frame_id = 'odom'
-        od.child_frame_id = 'base_link'
         od.pose.pose.position.x, od.pose.pose.position.y = float(pose[0]), float(pose[1])
         qx, qy, qz, qw = _quaternion(core.value('phi'), float(pose[2]))
         o = od.pose.pose.orientation
@@ -373,8 +398,13 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
 
     # --- services -------------------------------------------------------------------------
     def on_reset(self, _req, resp):
-        """Service ``~/reset``: back to the initial trim (the clock keeps running)."""
-        self.core.reset()
+        """Service ``~/reset``: back to the initial trim (the clock keeps running).
+
+        The reset starts a new stamp epoch (:meth:`mp3_sim.stepper.Stepper.restart`): the
+        first state after it is one publish period later, never at the stamp of the last
+        state before it.
+        """
+        self.core.restart()
         self.resets += 1
         self._answers.clear()
         self.publish_status()     # first, so that the driver clears its loops before it answers
@@ -394,25 +424,44 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
             resp.message += f' (stopped: {self.core.reason}; call ~/reset)'
         return resp
 
-    def on_linearize(self, _req, resp):
-        """Service ``~/linearize``: JSON of :meth:`linearize_json` in ``message``."""
+    def on_linearize(self, req, resp):
+        """Service ``~/linearize`` (mp3_stability_interfaces/srv/Linearize).
+
+        ``current_state``: the running state (refined to the steady state at its speed and
+        yaw rate when near one); otherwise the steady state at ``speed`` (m/s) and ``radius``
+        (m, 0 = straight). ``success`` false with the reason in ``message`` when the point
+        cannot be analysed; a failed solve never stops the node.
+        """
         try:
-            resp.message = self.linearize_json()
-            resp.success = True
-        except Exception as exc:    # a failed solve is reported, never a dead node
-            resp.success, resp.message = False, json.dumps({'error': str(exc)})
+            res = self.linearize(req.current_state, req.speed, req.radius)
+            fields = operating_point.modal_analysis_fields(
+                res, vehicle=self.cfg['vehicle'], variant=self.cfg['model'],
+                stamp_ns=self._stamp_ns() if req.current_state else 0)
+        except (InputError, ValueError, RuntimeError, np.linalg.LinAlgError) as exc:
+            resp.success, resp.message = False, str(exc)
+            return resp
+        resp.analysis = modal_analysis_message(fields)
+        if req.with_matrices:
+            if not (np.all(np.isfinite(res.a)) and np.all(np.isfinite(res.b))):
+                resp.success, resp.message = False, 'A or B is not finite here'
+                return resp
+            resp.state_names, resp.input_names = list(res.state_names), list(res.input_names)
+            resp.a = [float(v) for v in res.a.ravel()]
+            resp.b = [float(v) for v in res.b.ravel()]
+        resp.success, resp.message = True, f'{res.note} (simulator {self.core.status})'
         return resp
 
-    def linearize_json(self):
-        """Return the linearization at the current state as a JSON string.
+    def linearize(self, current_state=True, speed=0.0, radius=0.0):
+        """Return the :class:`mp3_sim.operating_point.OperatingPointAnalysis` asked for.
 
-        Keys: speed_mps, radius_m (null = straight), yaw_rate_rps, sim_time_s, refined,
-        trim_residual, note, model, status, state {name: value}, inputs
-        {steering_torque_nm, drive_force_n}, eigenvalues [{re, im, mode}] (1/s).
+        At the current state, or (``current_state`` false) at the steady state of ``speed``
+        (m/s) and ``radius`` (m, 0 = straight) of the simulated model.
         """
-        res = linearize_report(self.core)
-        res['status'] = self.core.status
-        return json.dumps(res, allow_nan=False)
+        if current_state:
+            return operating_point.at_current_state(self.core, name_roots)
+        return operating_point.at_steady_state(
+            self.core.model, float(speed), math.inf if radius == 0 else float(radius),
+            name_roots)
 
     def close(self):
         """Stop the timers (called before the node is destroyed)."""
