@@ -37,7 +37,7 @@ def test_state_is_rebuilt_from_joint_states():
     from mp3_sim.vehicle_params import load_vehicle
 
     model = Model(load_vehicle('mp3'), 'simplified', compiled=False)
-    core = SimCore(model, 10.0, 1e-3, 10)
+    core = SimCore(model, 10.0, 1e-3, chunk=10)
     core.set_input(0, 3.0)
     for _ in range(30):
         core.advance()
