@@ -19,8 +19,9 @@ pytestmark = pytest.mark.ros
 CIRCLE = {'radius': 20.0, 'speed': 10.0}
 # The circle tests' numbers (0.4 m band about the 20 m circle) are those of the model with the
 # frame-twist and rider-lean compliance, the `full` model before issue 22 made `full` the
-# paper's 14-DOF one; with that model the driver's circle lies 20.27-20.41 m from the centre
-# after 10 s (measured), just outside the band: a driver-tuning matter, reported, not hidden.
+# paper's 14-DOF one; with that model the driver's circle lies 20.26-20.41 m from the centre
+# after 10 s in lockstep and up to 20.50 m after the pause (measured in the suite), just outside
+# the band: a driver-tuning matter, reported, not hidden.
 COMPLIANT = {'model': 'compliant'}
 
 
