@@ -151,10 +151,10 @@ def _jumps_only_at(v, z, events, scale):
         assert any(v[k] - step <= e <= v[k + 1] for e in events), (v[k], v[k + 1], z[k], z[k + 1])
 
 
-# The weave in a turn at high lean: in the compliant full models at R = 100 m the weave pair
-# becomes mainly pitch above 20-22 m/s (lean > 22 deg) and gives up its out-of-plane name
-# (issue 18: the physics wins over the label); there the weave is absent at more than 10 % of
-# the speeds (measured: mp3 44 of 52 speeds, scooter_2w 36 of 52).
+# The weave in a turn at high lean: in the full models (14-DOF and compliant alike) at
+# R = 100 m the weave pair becomes mainly pitch above 20-22 m/s (lean > 22 deg) and gives up
+# its out-of-plane name (issue 18: the physics wins over the label); there the weave is absent
+# at more than 10 % of the speeds (measured: mp3 0.85 of the speeds, scooter_2w 0.65).
 WEAVE_PRESENCE = {('scooter_2w', 'full', 100.0): 0.65, ('mp3', 'full', 100.0): 0.8}
 
 
