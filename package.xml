@@ -58,6 +58,8 @@
   <test_depend>python3-protobuf</test_depend>
   <!-- import-linter (requirements.txt): the layer contracts in .importlinter -->
   <test_depend>python3-import-linter-pip</test_depend>
+  <!-- mypy (requirements.txt): the type check of the typed API, test/test_types.py -->
+  <test_depend>python3-mypy-pip</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -9,7 +9,10 @@ ordinary call, its Jacobians ~28 us against ~90 us (docs/numerics.md). The same 
 or virtual-machine instructions are evaluated, so the numbers are bit for bit the same.
 """
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 
 class BufferedFunction:
@@ -18,7 +21,7 @@ class BufferedFunction:
     Not thread-safe: the buffers are reused by every call, so keep one per thread.
     """
 
-    def __init__(self, function):
+    def __init__(self, function: Any) -> None:
         """Allocate the inputs (dense vectors) and the outputs' nonzeros, bind the buffer."""
         self.function = function
         for i in range(function.n_in()):
@@ -28,18 +31,18 @@ class BufferedFunction:
         self._args = [np.zeros(function.nnz_in(i)) for i in range(function.n_in())]
         self._nonzeros = [np.zeros(function.nnz_out(i)) for i in range(function.n_out())]
         for i, arg in enumerate(self._args):
-            self._buffer.set_arg(i, memoryview(arg))
+            self._buffer.set_arg(i, arg.data)
         for i, res in enumerate(self._nonzeros):
-            self._buffer.set_res(i, memoryview(res))
+            self._buffer.set_res(i, res.data)
         # where each output's nonzeros go in its dense (rows, cols) array, C order
-        self._scatter = []
+        self._scatter: list[tuple[tuple[int, int], NDArray[np.int_], bool]] = []
         for i in range(function.n_out()):
             sp = function.sparsity_out(i)
             rows, cols = (np.asarray(a, int) for a in sp.get_triplet())
             self._scatter.append(((sp.size1(), sp.size2()), rows * sp.size2() + cols,
                                   sp.is_dense() and sp.size2() == 1))
 
-    def evaluate(self, *args):
+    def evaluate(self, *args: ArrayLike) -> list[NDArray[np.float64]] | None:
         """Evaluate; return fresh dense arrays (a dense column output as a 1-D vector).
 
         Parameters

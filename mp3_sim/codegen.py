@@ -23,12 +23,15 @@ import sys
 import tempfile
 import time
 
+from collections.abc import Iterable, Sequence
+from typing import Any
+
 import casadi as ca
 
 DEFAULT_FLAGS = ('-O1', '-fPIC', '-shared', '-fno-math-errno')
 
 
-def cache_dir():
+def cache_dir() -> str:
     """Return the cache folder (created if missing)."""
     root = os.environ.get('MP3_STABILITY_CACHE') or os.path.join(
         os.path.expanduser('~'), '.cache', 'mp3_stability')
@@ -36,14 +39,14 @@ def cache_dir():
     return root
 
 
-def compiler():
+def compiler() -> str | None:
     """Return the C compiler path, or None when compiling is off or impossible."""
     if os.environ.get('MP3_STABILITY_NO_COMPILE', '') not in ('', '0'):
         return None
     return shutil.which(os.environ.get('CC', 'gcc')) or shutil.which('cc')
 
 
-def _cpu_signature():
+def _cpu_signature() -> str:
     """Return the CPU's model and feature flags (code built with -march=native runs only there)."""
     try:
         with open('/proc/cpuinfo') as fh:
@@ -53,14 +56,14 @@ def _cpu_signature():
         return platform.machine() + platform.processor()
 
 
-def structure_key(functions, flags=DEFAULT_FLAGS):
+def structure_key(functions: Iterable[Any], flags: Sequence[str] = DEFAULT_FLAGS) -> str:
     """Hash of the functions' structure, CasADi version and flags (16 hex digits).
 
     With ``-march=native`` the CPU's features enter the key too, so a cache folder shared
     between machines never hands one machine another's instructions.
     """
     h = hashlib.sha256()
-    h.update(ca.__version__.encode())
+    h.update(str(getattr(ca, '__version__')).encode())   # casadi's stubs omit __version__
     h.update(' '.join(flags).encode())
     if any('native' in f for f in flags):
         h.update(_cpu_signature().encode())
@@ -70,7 +73,8 @@ def structure_key(functions, flags=DEFAULT_FLAGS):
     return h.hexdigest()[:16]
 
 
-def compile_functions(name, functions, flags=DEFAULT_FLAGS, verbose=True):
+def compile_functions(name: str, functions: Iterable[Any], *, flags: Sequence[str] = DEFAULT_FLAGS,
+                      verbose: bool = True) -> dict[str, Any]:
     """Return compiled versions of ``functions`` (a list of ca.Function), keyed by name.
 
     The first call generates C and runs the compiler (progress on stderr); later calls with the
@@ -92,7 +96,8 @@ def compile_functions(name, functions, flags=DEFAULT_FLAGS, verbose=True):
     return {f.name(): ca.external(f.name(), lib) for f in functions}
 
 
-def _build(name, functions, cc, flags, lib, verbose):
+def _build(name: str, functions: list[Any], cc: str, flags: Sequence[str], lib: str,
+           verbose: bool) -> None:
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix='mp3cg_') as tmp:
         cg = ca.CodeGenerator(f'{name}.c', {'with_header': False})

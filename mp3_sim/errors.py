@@ -10,7 +10,7 @@ range. The command line turns it into that line on stderr and exit code 2, never
 class InputError(ValueError):
     """Bad user input: a malformed file, an out-of-range parameter, a bad option value."""
 
-    def __init__(self, message, where=None):
+    def __init__(self, message: str, where: str | None = None) -> None:
         """Build the error; ``where`` (a file:line or key) is prefixed to the message."""
         self.where = where
         super().__init__(f'{where}: {message}' if where else message)

@@ -9,14 +9,26 @@ continuous: Newton trims and exact Jacobians need no kinks. The table's numbers 
 *inputs* (parameters), its length is structure.
 """
 
+from collections.abc import Sequence
+from typing import Any
+
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import quad
 from scipy.interpolate import PchipInterpolator
 
 
-def pchip_slopes(stroke, force):
-    """Return the PCHIP node slopes dF/ds (N/m) of a table (scipy's Fritsch-Carlson rule)."""
+def pchip_slopes(stroke: ArrayLike, force: ArrayLike) -> NDArray[np.float64]:
+    """Return the PCHIP node slopes dF/ds (N/m) of a table (scipy's Fritsch-Carlson rule).
+
+    Examples
+    --------
+    A straight line has its own slope at every node:
+
+    >>> pchip_slopes([0.0, 0.01, 0.02], [0.0, 200.0, 400.0]).round(6).tolist()
+    [20000.0, 20000.0, 20000.0]
+    """
     s = np.asarray(stroke, float)
     f = np.asarray(force, float)
     if s.size == 1:
@@ -27,7 +39,8 @@ def pchip_slopes(stroke, force):
     return PchipInterpolator(s, f).derivative()(s)
 
 
-def hermite_force(s, nodes, forces, slopes):
+def hermite_force(s: Any, nodes: Sequence[Any], forces: Sequence[Any],
+                  slopes: Sequence[Any]) -> Any:
     """Force at stroke ``s`` from a Hermite table (SX); linear extrapolation past the ends.
 
     ``nodes``, ``forces`` and ``slopes`` are sequences of SX (parameters) of equal length n;
@@ -48,16 +61,23 @@ def hermite_force(s, nodes, forces, slopes):
     return ca.if_else(s >= nodes[n - 1], last, out)
 
 
-def spring_energy(stroke_value, stroke, force):
+def spring_energy(stroke_value: float, stroke: ArrayLike, force: ArrayLike) -> float:
     """Energy (J) stored from stroke 0 to ``stroke_value`` in a tabulated spring (numeric).
 
     Used by the energy-conservation checks; it integrates the same interpolant the model uses.
+
+    Examples
+    --------
+    A linear spring of 20 kN/m compressed by 2 cm stores k s^2 / 2 = 4 J:
+
+    >>> round(spring_energy(0.02, [0.0, 0.01, 0.03], [0.0, 200.0, 600.0]), 12)
+    4.0
     """
     s = np.asarray(stroke, float)
     f = np.asarray(force, float)
     k = pchip_slopes(s, f)
 
-    def force_at(x):
+    def force_at(x: float) -> float:
         if x <= s[0]:
             return f[0] + k[0] * (x - s[0])
         if x >= s[-1]:
@@ -71,4 +91,4 @@ def spring_energy(stroke_value, stroke, force):
     breaks = [x for x in s if min(0.0, stroke_value) < x < max(0.0, stroke_value)]
     val, _ = quad(force_at, 0.0, float(stroke_value), points=breaks or None,
                   epsabs=1e-13, epsrel=1e-13, limit=200)
-    return val
+    return float(val)

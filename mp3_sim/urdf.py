@@ -16,21 +16,30 @@ width). The root link is ``main_body``; the rider is a ``fixed`` joint, every ot
 
 import xml.etree.ElementTree as ET
 
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation
 
-from mp3_sim.visual import body_shapes, body_transforms, fixed_bodies, reference_state, ROOT
+from mp3_sim.visual import (body_shapes, body_transforms, fixed_bodies, reference_state, ROOT,
+                            Shape)
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
 
 
-def _fmt(values):
-    return ' '.join(f'{float(v):.17g}' for v in values)
+def _fmt(values: ArrayLike) -> str:
+    return ' '.join(f'{float(v):.17g}' for v in np.ravel(values))
 
 
-def _origin(parent, translation, quaternion):
+def _origin(parent: ET.Element, translation: ArrayLike, quaternion: ArrayLike) -> None:
     rpy = Rotation.from_quat(quaternion).as_euler('xyz')    # URDF rpy: fixed-axis x, y, z
     ET.SubElement(parent, 'origin', xyz=_fmt(translation), rpy=_fmt(rpy))
 
 
-def _geometry(parent, shape):
+def _geometry(parent: ET.Element, shape: Shape) -> None:
     geometry = ET.SubElement(parent, 'geometry')
     if shape.kind == 'cylinder':
         ET.SubElement(geometry, 'cylinder', radius=f'{shape.size[0] / 2:.17g}',
@@ -39,7 +48,7 @@ def _geometry(parent, shape):
         ET.SubElement(geometry, 'box', size=_fmt(shape.size))
 
 
-def _link(robot, shape):
+def _link(robot: ET.Element, shape: Shape) -> None:
     link = ET.SubElement(robot, 'link', name=shape.body)
     inertial = ET.SubElement(link, 'inertial')
     ET.SubElement(inertial, 'origin', xyz='0 0 0', rpy='0 0 0')
@@ -57,7 +66,7 @@ def _link(robot, shape):
                           else 'body')
 
 
-def vehicle_urdf(model):
+def vehicle_urdf(model: 'Model') -> str:
     """Return the URDF (XML text) of ``model`` (a :class:`mp3_sim.model.Model`).
 
     The robot is named after the vehicle and the variant (e.g. ``mp3_full``).

@@ -23,13 +23,18 @@ permutations), oriented along the principal axes.
 """
 
 import functools
-from typing import NamedTuple
+from collections.abc import Mapping, Sequence
+from typing import NamedTuple, TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import linear_sum_assignment
 from scipy.spatial.transform import Rotation
 
 from mp3_sim.integrators import Layout
+
+if TYPE_CHECKING:
+    from mp3_sim.model import BodyData, Model
 
 # One Layout per model (built once: the frame tree is asked for at every publish).
 _layout = functools.lru_cache(maxsize=8)(Layout)
@@ -61,14 +66,14 @@ class Shape(NamedTuple):
     inertia: np.ndarray       #: (3, 3) kg m^2 about the mass centre, body axes
 
 
-def fixed_bodies(model):
+def fixed_bodies(model: 'Model') -> list[str]:
     """Names of the bodies rigidly fixed to the main body (they ride on its frame)."""
     frames = {b.name: b.frame for b in model.definition.bodies}
     return [name for name, frame in frames.items()
             if name != ROOT and frame == frames.get(ROOT)]
 
 
-def body_transforms(model, state):
+def body_transforms(model: 'Model', state: ArrayLike) -> list[Transform]:
     """Return the frame tree of the module docstring at an augmented state.
 
     Parameters
@@ -87,8 +92,23 @@ def body_transforms(model, state):
     return transforms_from_poses(poses)
 
 
-def transforms_from_poses(poses):
-    """Return the frame tree from ``{body: (position (3,), quaternion xyzw (4,))}`` poses."""
+def transforms_from_poses(
+        poses: Mapping[str, tuple[Sequence[float] | NDArray[np.float64],
+                                  Sequence[float] | NDArray[np.float64]]]) -> list[Transform]:
+    """Return the frame tree from ``{body: (position (3,), quaternion xyzw (4,))}`` poses.
+
+    Examples
+    --------
+    A rider 0.3 m above a main body that sits 0.5 m up, both level:
+
+    >>> level = (0.0, 0.0, 0.0, 1.0)
+    >>> tree = transforms_from_poses({'main_body': ((1.0, 0.0, 0.5), level),
+    ...                               'rider': ((1.0, 0.0, 0.8), level)})
+    >>> [(tf.parent, tf.child) for tf in tree]
+    [('odom', 'main_body'), ('main_body', 'rider')]
+    >>> tree[1].translation.round(12).tolist()
+    [0.0, 0.0, 0.3]
+    """
     names = list(poses)
     positions = np.array([poses[n][0] for n in names], float)
     rotations = Rotation.from_quat([poses[n][1] for n in names])
@@ -102,12 +122,12 @@ def transforms_from_poses(poses):
     return out
 
 
-def body_shapes(model):
+def body_shapes(model: 'Model') -> list[Shape]:
     """Return a :class:`Shape` per body of ``model`` (order of :meth:`Model.bodies`)."""
     return [_wheel_shape(b) if b.wheel is not None else _box_shape(b) for b in model.bodies()]
 
 
-def _wheel_shape(body):
+def _wheel_shape(body: 'BodyData') -> Shape:
     width = body.width if body.width > 0 else THIN_WHEEL_WIDTH * body.radius
     # the cylinder's axis (its z) along the axle, the body's y: a quarter turn about x
     turn = Rotation.from_euler('x', -np.pi / 2).as_quat()
@@ -115,7 +135,7 @@ def _wheel_shape(body):
                  np.zeros(3), turn, body.mass, body.inertia)
 
 
-def _box_shape(body):
+def _box_shape(body: 'BodyData') -> Shape:
     moments, axes = np.linalg.eigh(0.5 * (body.inertia + body.inertia.T))
     # principal axis k drawn as the box axis nearest body axis k (a small tilt, not a swap)
     _rows, order = linear_sum_assignment(-np.abs(axes))
@@ -131,7 +151,7 @@ def _box_shape(body):
                  body.mass, body.inertia)
 
 
-def reference_state(model):
+def reference_state(model: 'Model') -> NDArray[np.float64]:
     """Return an augmented state at rest, upright, at the origin (a URDF's joint origins)."""
     layout = Layout(model)
     x = model.straight_state(0.0)

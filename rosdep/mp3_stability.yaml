@@ -1,8 +1,8 @@
 # rosdep rules for the Python dependencies of mp3_stability that have no key in
 # ros/rosdistro rosdep/python.yaml (checked 2026: casadi is `casadi-pip`, mcap-ros2-support is
-# `mcap-ros2-support` there; mcap, zstandard, lz4, markdown-it-py, foxglove-sdk, SALib and
-# import-linter are absent). Names follow the rosdistro convention for PyPI-only packages:
-# prefix python3-, suffix -pip.
+# `mcap-ros2-support` there; mcap, zstandard, lz4, markdown-it-py, foxglove-sdk, SALib,
+# import-linter are absent; rosdistro's python3-mypy is the distribution's mypy, not the pinned
+# one). Names follow the rosdistro convention for PyPI-only packages: prefix python3-, suffix -pip.
 # Use: echo "yaml file://$PWD/rosdep/mp3_stability.yaml" \
 #        | sudo tee /etc/ros/rosdep/sources.list.d/50-mp3_stability.list && rosdep update
 # Versions: requirements.txt (the one pinned list; `make venv` installs exactly that).
@@ -76,3 +76,13 @@ python3-salib-pip:
   ubuntu:
     pip:
       packages: [SALib]
+python3-mypy-pip:
+  debian:
+    pip:
+      packages: [mypy]
+  fedora:
+    pip:
+      packages: [mypy]
+  ubuntu:
+    pip:
+      packages: [mypy]
