@@ -22,7 +22,6 @@ import subprocess
 import sys
 import tempfile
 import time
-
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -63,7 +62,7 @@ def structure_key(functions: Iterable[Any], flags: Sequence[str] = DEFAULT_FLAGS
     between machines never hands one machine another's instructions.
     """
     h = hashlib.sha256()
-    h.update(str(getattr(ca, '__version__')).encode())   # casadi's stubs omit __version__
+    h.update(str(ca.__version__).encode())   # casadi's stubs omit __version__
     h.update(' '.join(flags).encode())
     if any('native' in f for f in flags):
         h.update(_cpu_signature().encode())
@@ -116,7 +115,7 @@ def _build(name: str, functions: list[Any], cc: str, flags: Sequence[str], lib: 
                   file=sys.stderr, flush=True)
         tmp_lib = os.path.join(tmp, 'lib.so')
         res = subprocess.run([cc, *flags, src, '-o', tmp_lib, '-lm'],
-                             capture_output=True, text=True)
+                             check=False, capture_output=True, text=True)
         if res.returncode != 0:
             raise RuntimeError(f'compiling {name} failed: {res.stderr.strip()[:500]}')
         # Atomic move into the cache: a reader never sees a half-written library.

@@ -17,47 +17,62 @@ x, y and psi (eq. 6).
 Axes: ISO 8855 with z up (x forward, y left). Rotations are right-handed.
 """
 
+from typing import Any
+
 import casadi as ca
 
+#: a CasADi SX expression (scalar, vector or matrix); casadi ships no type information
+SX = Any
 
-def rot_x(a):
+
+def rot_x(a: SX) -> SX:
     """Rotation matrix about x by angle ``a`` (rad)."""
     c, s = ca.cos(a), ca.sin(a)
     return ca.vertcat(ca.horzcat(1, 0, 0), ca.horzcat(0, c, -s), ca.horzcat(0, s, c))
 
 
-def rot_y(a):
+def rot_y(a: SX) -> SX:
     """Rotation matrix about y by angle ``a`` (rad)."""
     c, s = ca.cos(a), ca.sin(a)
     return ca.vertcat(ca.horzcat(c, 0, s), ca.horzcat(0, 1, 0), ca.horzcat(-s, 0, c))
 
 
-def rot_z(a):
+def rot_z(a: SX) -> SX:
     """Rotation matrix about z by angle ``a`` (rad)."""
     c, s = ca.cos(a), ca.sin(a)
     return ca.vertcat(ca.horzcat(c, -s, 0), ca.horzcat(s, c, 0), ca.horzcat(0, 0, 1))
 
 
-def rot_axis(e, a):
+def rot_axis(e: SX, a: SX) -> SX:
     """Rotation matrix about the unit axis ``e`` (3-vector) by ``a`` (rad), Rodrigues."""
     e = ca.vec(ca.SX(e)) if not isinstance(e, ca.SX) else e
     k = skew(e)
     return ca.SX.eye(3) + ca.sin(a) * k + (1 - ca.cos(a)) * (k @ k)
 
 
-def skew(v):
-    """Cross-product matrix of the 3-vector ``v``."""
+def skew(v: SX) -> SX:
+    """Cross-product matrix of the 3-vector ``v``.
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> k = skew(ca.DM([1.0, 2.0, 3.0]))
+    >>> (k @ ca.DM([4.0, 5.0, 6.0])).full().ravel().tolist()   # (1, 2, 3) x (4, 5, 6)
+    [-3.0, 6.0, -3.0]
+    >>> vee(k).full().ravel().tolist()
+    [1.0, 2.0, 3.0]
+    """
     return ca.vertcat(ca.horzcat(0, -v[2], v[1]),
                       ca.horzcat(v[2], 0, -v[0]),
                       ca.horzcat(-v[1], v[0], 0))
 
 
-def vee(m):
+def vee(m: SX) -> SX:
     """Inverse of :func:`skew` for a skew-symmetric 3x3 matrix (averaged for robustness)."""
     return 0.5 * ca.vertcat(m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1])
 
 
-def inertia_tensor(ixx, iyy, izz, ixz, ixy=0, iyz=0):
+def inertia_tensor(ixx: SX, iyy: SX, izz: SX, ixz: SX, ixy: SX = 0, iyz: SX = 0) -> SX:
     """Inertia tensor (tensor components, kg m^2) as a 3x3 SX matrix."""
     return ca.vertcat(ca.horzcat(ixx, ixy, ixz),
                       ca.horzcat(ixy, iyy, iyz),
@@ -77,7 +92,8 @@ class Body:
     because a wheel's inertia is axisymmetric about its axle).
     """
 
-    def __init__(self, name, mass, com, rot, inertia, spin=None, omega=None):
+    def __init__(self, name: str, mass: SX, com: SX, rot: SX, inertia: SX,
+                 spin: tuple[SX, SX] | None = None, omega: SX | None = None) -> None:
         """Store the body; all arguments may be SX expressions."""
         self.omega = omega
         self.name = name
@@ -98,39 +114,39 @@ class System:
 
     KINDS = ('conservative', 'dissipative', 'input')
 
-    def __init__(self, q, qd, gravity):
+    def __init__(self, q: SX, qd: SX, gravity: SX) -> None:
         """Create a system in coordinates ``q`` with rates ``qd`` (SX column vectors)."""
         self.q = q
         self.qd = qd
         self.g = gravity
-        self.bodies = []
+        self.bodies: list[Body] = []
         self.potential = ca.SX(0)
         self.forces = {kind: ca.SX.zeros(q.numel()) for kind in self.KINDS}
         #: tag -> (kind, generalized force) of every tagged force: the pieces of ``Q`` a
         #: decomposition reads (:mod:`mp3_sim.steering_torque`); they never enter ``Q`` twice
-        self.parts = {}
+        self.parts: dict[str, tuple[str, SX]] = {}
         self.dissipation = ca.SX.sym('dissipation')
 
     @property
-    def Q(self):
+    def Q(self) -> SX:
         """Generalized forces (eqs. 7-9): conservative + dissipation * dissipative + input."""
         forces = self.forces
         return (forces['conservative'] + self.dissipation * forces['dissipative']
                 + forces['input'])
 
     # ---- kinematics ------------------------------------------------------------------
-    def velocity(self, point):
+    def velocity(self, point: SX) -> SX:
         """Ground-frame velocity of a point given by an expression of ``q``."""
         return ca.jtimes(point, self.q, self.qd)
 
-    def frame_angular_velocity(self, body):
+    def frame_angular_velocity(self, body: Body) -> SX:
         """Angular velocity (ground axes) of the frame ``body.rot``: given, or vee(R' R^T)."""
         if body.omega is not None:
             return body.omega
         rdot = ca.reshape(ca.jtimes(ca.vec(body.rot), self.q, self.qd), 3, 3)
         return vee(rdot @ body.rot.T)
 
-    def angular_velocity(self, body):
+    def angular_velocity(self, body: Body) -> SX:
         """Angular velocity of ``body`` in ground axes: its frame's plus its spin."""
         w = self.frame_angular_velocity(body)
         if body.spin is not None:
@@ -138,23 +154,24 @@ class System:
             w = w + rate * (body.rot @ axis)
         return w
 
-    def point_velocity_on(self, body, point):
+    def point_velocity_on(self, body: Body, point: SX) -> SX:
         """Velocity of the material point of ``body`` currently at ``point`` (ground axes)."""
         w = self.angular_velocity(body)
         return self.velocity(body.com) + ca.cross(w, point - body.com)
 
     # ---- model building ----------------------------------------------------------------
-    def add_body(self, body):
+    def add_body(self, body: Body) -> Body:
         """Add a body: its kinetic energy and its gravity potential (z up)."""
         self.bodies.append(body)
         self.potential += body.mass * self.g * body.com[2]
         return body
 
-    def add_potential(self, v):
+    def add_potential(self, v: SX) -> None:
         """Add a potential energy term (J)."""
         self.potential += v
 
-    def add_generalized_force(self, q_force, kind='conservative', tag=None):
+    def add_generalized_force(self, q_force: SX, kind: str = 'conservative',
+                              tag: str | None = None) -> None:
         """Add a generalized force vector directly (for forces on relative coordinates).
 
         ``tag`` (optional) records it in :attr:`parts` under that name as well.
@@ -163,22 +180,24 @@ class System:
         if tag is not None:
             self._record(tag, kind, q_force)
 
-    def _record(self, tag, kind, q_force):
+    def _record(self, tag: str, kind: str, q_force: SX) -> None:
         previous = self.parts.get(tag, (kind, 0))[1]
         self.parts[tag] = (kind, previous + q_force)
 
-    def _record_split(self, jacobian_t, tags, kind):
+    def _record_split(self, jacobian_t: SX, tags: dict[str, SX] | None, kind: str) -> None:
         """Record ``{tag: force part}`` mapped by ``jacobian_t`` (parts sum to the force)."""
         for tag, part in (tags or {}).items():
             self._record(tag, kind, jacobian_t @ part)
 
-    def add_coordinate_force(self, name_index, force, kind='input', tag=None):
+    def add_coordinate_force(self, name_index: int, force: SX, kind: str = 'input',
+                             tag: str | None = None) -> None:
         """Add a generalized force ``force`` (N or N m) on coordinate number ``name_index``."""
         q_force = ca.SX.zeros(self.q.numel())
         q_force[name_index] = force
         self.add_generalized_force(q_force, kind, tag)
 
-    def add_point_force(self, velocity_of_point, force, kind='dissipative', parts=None):
+    def add_point_force(self, velocity_of_point: SX, force: SX, kind: str = 'dissipative',
+                        parts: dict[str, SX] | None = None) -> None:
         """Add a force (N, ground axes) by its virtual power on the point's velocity.
 
         ``parts`` (optional) ``{tag: vector}`` splits ``force`` into named pieces that sum to
@@ -188,13 +207,15 @@ class System:
         self.add_generalized_force(jacobian_t @ force, kind)
         self._record_split(jacobian_t, parts, kind)
 
-    def add_body_torque(self, body, torque, kind='dissipative', parts=None):
+    def add_body_torque(self, body: Body, torque: SX, kind: str = 'dissipative',
+                        parts: dict[str, SX] | None = None) -> None:
         """Add a torque (N m, ground axes) acting on ``body``; ``parts`` as point forces."""
         jacobian_t = ca.jacobian(self.angular_velocity(body), self.qd).T
         self.add_generalized_force(jacobian_t @ torque, kind)
         self._record_split(jacobian_t, parts, kind)
 
-    def add_stroke_force(self, stroke, spring=0, damper=0, tag=None):
+    def add_stroke_force(self, stroke: SX, spring: SX = 0, damper: SX = 0,
+                         tag: str | None = None) -> None:
         """Add a force resisting the growth of the scalar ``stroke`` (m or rad).
 
         ``spring`` (conservative) and ``damper`` (dissipative) are its two parts (N or N m),
@@ -208,7 +229,7 @@ class System:
                                    None if tag is None else f'{tag}.damper')
 
     # ---- energies and equations --------------------------------------------------------
-    def kinetic_energy(self):
+    def kinetic_energy(self) -> SX:
         """T = sum 1/2 m vG.vG + 1/2 Omega.I Omega (J)."""
         t = ca.SX(0)
         for b in self.bodies:
@@ -217,7 +238,7 @@ class System:
             t += 0.5 * b.mass * ca.dot(v, v) + 0.5 * ca.dot(w_body, b.inertia @ w_body)
         return t
 
-    def mass_matrix(self):
+    def mass_matrix(self) -> SX:
         """B(q) = d2T/dq'2, assembled from body Jacobians (symmetric by construction)."""
         n = self.q.numel()
         m = ca.SX.zeros(n, n)
@@ -227,7 +248,7 @@ class System:
             m += b.mass * (jv.T @ jv) + jw.T @ b.inertia @ jw
         return m
 
-    def equations(self):
+    def equations(self) -> tuple[SX, SX]:
         """Return (B, h) with B q'' = h, by virtual power (Kane's form of Lagrange's equations).
 
         For each body, v = Jv q' and Omega_b = Jw q' (body axes); their time derivatives are
@@ -259,7 +280,7 @@ class System:
                 b.inertia @ bias_w + ca.cross(w_frame, b.inertia @ w_body))
         return m, h
 
-    def lagrange_terms(self):
+    def lagrange_terms(self) -> tuple[SX, SX]:
         """Return (B, h) with B q'' = h the unconstrained equations of motion.
 
         h = Q - dV/dq - (d/dq (B q')) q' + dT/dq, all by automatic differentiation.

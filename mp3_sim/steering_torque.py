@@ -31,11 +31,21 @@ bodies: centrifugal), ``gyroscopic`` (the wheels' and spinning parts' rotational
 steer).
 """
 
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any, cast
+
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike
 
+from mp3_sim.multibody import Body, System
 from mp3_sim.vehicle_model import assemble_system
+from mp3_sim.vehicle_model.assembly import AssembledSystem
 from mp3_sim.vehicle_model.equations import Substitution, accelerations, reduced_state
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+    from mp3_sim.trim import TrimResult
 
 #: Parts in the order of the columns of ``trim --decompose``.
 PARTS = ('tyre_lateral', 'tyre_normal', 'tyre_longitudinal', 'tyre_aligning', 'tyre_twisting',
@@ -44,7 +54,7 @@ PARTS = ('tyre_lateral', 'tyre_normal', 'tyre_longitudinal', 'tyre_aligning', 't
 _CACHE_KEY = 'steering_torque_parts'
 
 
-def _body_terms(system, body, qdd):
+def _body_terms(system: System, body: Body, qdd: Any) -> tuple[Any, Any]:
     """Return the translational and rotational inertia terms of one body ((n,) each)."""
     q, qd = system.q, system.qd
     jv = ca.jacobian(body.com, q)
@@ -57,7 +67,7 @@ def _body_terms(system, body, qdd):
     return body.mass * (jv.T @ accel), rotational
 
 
-def _tag_group(tag):
+def _tag_group(tag: str) -> tuple[str, str]:
     """Part of a recorded force tag: ``tyre_lateral.left`` -> ('tyre_lateral', 'left')."""
     head, _, label = tag.partition('.')
     if head.startswith('tyre_'):
@@ -67,14 +77,15 @@ def _tag_group(tag):
     return head, ''
 
 
-def _part_expressions(assembled):
+def _part_expressions(assembled: AssembledSystem) -> tuple[dict[str, Any], Any]:
     """Return {name: SX} of the steer row's parts on the full coordinates (unreduced)."""
-    system, coords = assembled.system, assembled.coords
+    # AssembledSystem declares its coordinates as a plain object (vehicle_model is untyped)
+    system, coords = assembled.system, cast(Any, assembled.coords)
     steer = coords.full.index('delta')
     qdd = ca.SX.sym('qdd', len(coords.full))
-    parts = {}
+    parts: dict[str, Any] = {}
 
-    def add(name, value):
+    def add(name: str, value: Any) -> None:
         parts[name] = parts.get(name, 0) + value
 
     for body in system.bodies:
@@ -91,18 +102,19 @@ def _part_expressions(assembled):
     return parts, qdd
 
 
-def _parts_function(model):
+def _parts_function(model: 'Model') -> tuple[Any, list[str]]:
     """CasADi Function (x, z, u, p, diss) -> parts (np,), and the part names."""
     cache = model.definition.numeric_functions
     if _CACHE_KEY in cache:
-        return cache[_CACHE_KEY]
+        cached: tuple[Any, list[str]] = cache[_CACHE_KEY]
+        return cached
     assembled = assemble_system(model.vehicle, model.variant, model.tyres)
     state = reduced_state(assembled)
     sub = Substitution(assembled, state)
     mass, bias = assembled.system.equations()
     acc, reactions, _ = accelerations(assembled, state, sub, mass, bias)
     parts, qdd = _part_expressions(assembled)
-    coords = assembled.coords
+    coords = cast(Any, assembled.coords)
     index = {name: i for i, name in enumerate(coords.full)}
     u, v, r = (state.qd_full[index[name]] for name in ('x', 'y', 'psi'))
     shift = ca.SX.zeros(len(coords.full))
@@ -124,7 +136,9 @@ def _parts_function(model):
     return result
 
 
-def steering_torque_parts(model, x, z=None, u=(0.0, 0.0), diss=1.0, by_wheel=False):
+def steering_torque_parts(model: 'Model', x: ArrayLike, z: ArrayLike | None = None,
+                          u: ArrayLike = (0.0, 0.0), *, diss: float = 1.0,
+                          by_wheel: bool = False) -> dict[str, float]:
     """Decompose the steering torque that the model's steer equation needs at (x, z, u).
 
     Parameters
@@ -162,7 +176,7 @@ def steering_torque_parts(model, x, z=None, u=(0.0, 0.0), diss=1.0, by_wheel=Fal
     return out
 
 
-def decomposition_rows(trims):
+def decomposition_rows(trims: Iterable['TrimResult']) -> list[dict[str, float]]:
     """Trim results -> ``{'<part>_nm': value}`` dicts (the ``trim --decompose`` columns)."""
     rows = []
     for trim in trims:

@@ -34,15 +34,21 @@ norm``, the constant ``pi``, and ``symbolic`` (True for CasADi).
 """
 
 import math
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
+_ca: Any    # the casadi module, or None without it (casadi ships no type information)
 try:  # CasADi is a hard dependency of the models, but plain numeric use must not need it.
     import casadi as _ca
 except ImportError:  # pragma: no cover - casadi is in requirements.txt
     _ca = None
 
-__all__ = ['ops_for', 'is_symbolic', 'NUMPY', 'CASADI']
+#: a value of any backend: float, numpy array, CasADi SX/MX/DM (no common static type)
+Value = Any
+
+__all__ = ['CASADI', 'NUMPY', 'is_symbolic', 'ops_for']
 
 
 class _Backend:
@@ -51,43 +57,45 @@ class _Backend:
     pi = math.pi
     symbolic = False
     name = 'base'
+    sqrt: Any      # each backend binds its primitive functions (np.sqrt, ca.sqrt, ...)
 
     # --- smooth replacements for kinks (C-infinity, exact away from |x| << eps) ------------
-    def smooth_abs(self, x, eps):
+    def smooth_abs(self, x: Value, eps: float) -> Value:
         """Return sqrt(x^2 + eps^2): |x| rounded off over a width ``eps``; >= eps."""
         return self.sqrt(x * x + eps * eps)
 
-    def smooth_sign(self, x, eps):
+    def smooth_sign(self, x: Value, eps: float) -> Value:
         """Return x / sqrt(x^2 + eps^2): sign(x) for |x| >> eps, linear through 0."""
         return x / self.sqrt(x * x + eps * eps)
 
-    def smooth_max(self, a, b, eps):
+    def smooth_max(self, a: Value, b: Value, eps: float) -> Value:
         """Return a smooth max(a, b), exceeding the true max by at most eps/2 (at a == b)."""
         d = a - b
         return 0.5 * (a + b + self.sqrt(d * d + eps * eps))
 
-    def smooth_min(self, a, b, eps):
+    def smooth_min(self, a: Value, b: Value, eps: float) -> Value:
         """Return a smooth min(a, b), below the true min by at most eps/2 (at a == b)."""
         d = a - b
         return 0.5 * (a + b - self.sqrt(d * d + eps * eps))
 
     # --- 3-vectors as components ---------------------------------------------------------
     @staticmethod
-    def comps(v):
+    def comps(v: Sequence[Value]) -> tuple[Value, Value, Value]:
         """Return the three components of an indexable 3-vector as a tuple."""
         return (v[0], v[1], v[2])
 
-    def dot(self, a, b):
+    def dot(self, a: Sequence[Value], b: Sequence[Value]) -> Value:
         """Return the dot product of two 3-vectors (component-wise, any backend)."""
         return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
-    def cross(self, a, b):
+    def cross(self, a: Sequence[Value],
+              b: Sequence[Value]) -> tuple[Value, Value, Value]:
         """Return the cross product a x b as a tuple of three components."""
         return (a[1] * b[2] - a[2] * b[1],
                 a[2] * b[0] - a[0] * b[2],
                 a[0] * b[1] - a[1] * b[0])
 
-    def norm(self, a):
+    def norm(self, a: Sequence[Value]) -> Value:
         """Return the Euclidean norm of a 3-vector."""
         return self.sqrt(self.dot(a, a))
 
@@ -111,12 +119,12 @@ class _NumpyBackend(_Backend):
     fmin = staticmethod(np.minimum)
 
     @staticmethod
-    def if_else(cond, a, b):
+    def if_else(cond: Value, a: Value, b: Value) -> Value:
         """Return ``a`` where ``cond`` holds, else ``b`` (elementwise, np.where)."""
         return np.where(cond, a, b)
 
     @staticmethod
-    def vec(*components):
+    def vec(*components: Value) -> Value:
         """Stack components into an array of shape (n,) or (n, ...) (broadcast first)."""
         return np.stack(np.broadcast_arrays(*[np.asarray(c, dtype=float)
                                               for c in components]))
@@ -128,8 +136,8 @@ class _CasadiBackend(_Backend):
     name = 'casadi'
     symbolic = True
 
-    def __init__(self):
-        ca = _ca
+    def __init__(self) -> None:
+        ca: Any = _ca
         self.sin, self.cos, self.tan = ca.sin, ca.cos, ca.tan
         self.atan, self.atan2 = ca.atan, ca.atan2
         self.sqrt, self.exp, self.log, self.tanh = ca.sqrt, ca.exp, ca.log, ca.tanh
@@ -137,12 +145,12 @@ class _CasadiBackend(_Backend):
         self.fmax, self.fmin = ca.fmax, ca.fmin
 
     @staticmethod
-    def if_else(cond, a, b):
+    def if_else(cond: Value, a: Value, b: Value) -> Value:
         """Return ``a`` where ``cond`` holds, else ``b`` (ca.if_else; both are evaluated)."""
         return _ca.if_else(cond, a, b)
 
     @staticmethod
-    def vec(*components):
+    def vec(*components: Value) -> Value:
         """Concatenate scalar expressions into a CasADi column vector."""
         return _ca.vertcat(*components)
 
@@ -152,7 +160,7 @@ CASADI = _CasadiBackend() if _ca is not None else None
 _CASADI_TYPES = (_ca.SX, _ca.MX, _ca.DM) if _ca is not None else ()
 
 
-def _contains_symbolic(x):
+def _contains_symbolic(x: object) -> bool:
     if isinstance(x, _CASADI_TYPES):
         return True
     if isinstance(x, (list, tuple)):
@@ -162,15 +170,28 @@ def _contains_symbolic(x):
     return False
 
 
-def is_symbolic(*args):
+def is_symbolic(*args: object) -> bool:
     """Return True if any argument (or element of a list/tuple argument) is a CasADi type."""
     return any(_contains_symbolic(a) for a in args)
 
 
-def ops_for(*args):
+def ops_for(*args: object) -> _Backend:
     """Return the backend namespace for the given arguments.
 
     CasADi if any argument is (or contains, in a list/tuple) an SX, MX or DM; NumPy otherwise
     (floats and arrays). Pass every input that flows into the computation.
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> ops_for(0.3, [1.0, 2.0]).name
+    'numpy'
+    >>> x = ca.SX.sym('x')
+    >>> ops = ops_for(1.0, x)
+    >>> ops.name, ops.symbolic
+    ('casadi', True)
+    >>> ca.Function('f', [x], [ops.smooth_abs(x, 1e-3)])(-2.0)
+    DM(2)
     """
-    return CASADI if is_symbolic(*args) else NUMPY
+    # is_symbolic holds only where casadi imported, so CASADI is then never None
+    return CASADI if is_symbolic(*args) and CASADI is not None else NUMPY

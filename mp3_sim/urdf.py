@@ -15,16 +15,13 @@ width). The root link is ``main_body``; the rider is a ``fixed`` joint, every ot
 """
 
 import xml.etree.ElementTree as ET
-
-
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation
 
-from mp3_sim.visual import (body_shapes, body_transforms, fixed_bodies, reference_state, ROOT,
-                            Shape)
+from mp3_sim.visual import ROOT, Shape, body_shapes, body_transforms, fixed_bodies, reference_state
 
 if TYPE_CHECKING:
     from mp3_sim.model import Model

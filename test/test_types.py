@@ -30,7 +30,7 @@ TYPED_MODULES = (
 def _mypy(*paths, cache):
     return subprocess.run([sys.executable, '-m', 'mypy', '--cache-dir', str(cache),
                            '--no-error-summary', *paths],
-                          capture_output=True, text=True, cwd=REPO)
+                          check=False, capture_output=True, text=True, cwd=REPO)
 
 
 def test_typed_modules_pass_mypy(tmp_path):
@@ -44,13 +44,13 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
         '"""A call that must not type-check."""\n'
         'from mp3_sim.dotted import lookup\n'
         'from mp3_sim.tyre.linear import LinearTyre\n'
-        "lookup({"a": 1}, 3.0)\n"
+        "lookup({'a': 1}, 3.0)\n"
         'LinearTyre.from_file(42)\n', encoding='utf-8')
     env = dict(os.environ, MYPYPATH=REPO)
     res = subprocess.run([sys.executable, '-m', 'mypy', '--cache-dir',
                           str(tmp_path / 'mypy_cache'), '--config-file',
                           os.path.join(REPO, 'pyproject.toml'), str(scratch)],
-                         capture_output=True, text=True, cwd=REPO, env=env)
+                         check=False, capture_output=True, text=True, cwd=REPO, env=env)
     assert res.returncode == 1, res.stdout + res.stderr
     assert 'wrong_call.py:4: error: Argument 2 to "lookup"' in res.stdout, res.stdout
     assert 'wrong_call.py:5: error: Argument 1 to "from_file"' in res.stdout, res.stdout
