@@ -57,7 +57,22 @@ class _Backend:
     pi = math.pi
     symbolic = False
     name = 'base'
-    sqrt: Any      # each backend binds its primitive functions (np.sqrt, ca.sqrt, ...)
+    # each backend binds these primitive functions (np.sin, ca.sin, ...) to its own kind
+    sin: Any
+    cos: Any
+    tan: Any
+    atan: Any
+    atan2: Any
+    sqrt: Any
+    exp: Any
+    log: Any
+    tanh: Any
+    fabs: Any
+    sign: Any
+    fmax: Any
+    fmin: Any
+    if_else: Any
+    vec: Any
 
     # --- smooth replacements for kinks (C-infinity, exact away from |x| << eps) ------------
     def smooth_abs(self, x: Value, eps: float) -> Value:
@@ -154,6 +169,9 @@ class _CasadiBackend(_Backend):
         """Concatenate scalar expressions into a CasADi column vector."""
         return _ca.vertcat(*components)
 
+
+#: the type of an ``ops`` namespace (annotations: ``ops: Backend``)
+Backend = _Backend
 
 NUMPY = _NumpyBackend()
 CASADI = _CasadiBackend() if _ca is not None else None

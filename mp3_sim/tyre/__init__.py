@@ -36,12 +36,12 @@ __all__ = ['load_tyre', 'resolve_tyre_path', 'tyre_dir', 'list_tyres', 'TyreMode
 _EXTENSIONS = ('.tir', '.yaml', '.yml')
 
 
-def tyre_dir():
+def tyre_dir() -> str:
     """Return the directory of the shipped tyre files (:func:`mp3_sim.paths.config_dir`)."""
     return config_dir('tyres')
 
 
-def list_tyres():
+def list_tyres() -> list[str]:
     """Return the paths of every shipped tyre file."""
     d = tyre_dir()
     if not os.path.isdir(d):
@@ -49,7 +49,7 @@ def list_tyres():
     return sorted(os.path.join(d, f) for f in os.listdir(d) if f.endswith(_EXTENSIONS))
 
 
-def resolve_tyre_path(path_or_name):
+def resolve_tyre_path(path_or_name: str) -> str:
     """Return the file for a path, or for a bare name in config/tyres (with or without suffix)."""
     name = os.fspath(path_or_name)
     if os.path.isfile(name):
@@ -63,7 +63,7 @@ def resolve_tyre_path(path_or_name):
     raise InputError(f'no such tyre file (shipped tyres: {known})', name)
 
 
-def _yaml_format(head):
+def _yaml_format(head: str) -> str | None:
     """Return the value of a top-level ``format:`` line in the start of a YAML file."""
     for line in head.splitlines():
         if line.startswith('format:'):
@@ -71,7 +71,7 @@ def _yaml_format(head):
     return None
 
 
-def load_tyre(path_or_name, side=None):
+def load_tyre(path_or_name: str, side: str | None = None) -> TyreModel:
     """Load a tyre file and return its :class:`TyreModel`.
 
     ``path_or_name`` is a path, or a bare name resolved in ``config/tyres/``. ``.tir`` files
@@ -79,9 +79,19 @@ def load_tyre(path_or_name, side=None):
     or, with ``format: mp3_stability/linear/1``, a :class:`LinearTyre`.
     ``side`` ('left'/'right') mounts the tyre on that side; it is mirrored when the file's
     TYRESIDE is the other one. Bad files raise :class:`mp3_sim.errors.InputError`.
+
+    Examples
+    --------
+    >>> load_tyre('mp3_front_120_70_12', side='left')
+    <MFMCTyre MF-MC 'mp3_front_120_70_12'>
+    >>> load_tyre('no_such_tyre')
+    Traceback (most recent call last):
+    ...
+    mp3_sim.errors.InputError: no_such_tyre: no such tyre file (shipped tyres: ...)
     """
     path = resolve_tyre_path(path_or_name)
     name = os.path.splitext(os.path.basename(path))[0]
+    tyre: TyreModel
     if path.endswith('.tir'):
         tyre = MagicFormulaTyre(read_tir(path), name=name)
     else:

@@ -26,9 +26,12 @@ Every method works elementwise on floats, NumPy arrays (broadcasting) and CasADi
 implementation through :mod:`mp3_sim.symbolic`).
 """
 
+from typing import Self
+
 from mp3_sim.errors import InputError
 from mp3_sim.symbolic import ops_for
 from mp3_sim.tyre import relaxation
+from mp3_sim.symbolic import Backend, Value
 
 __all__ = ['TyreModel']
 
@@ -60,9 +63,11 @@ class TyreModel:
     SIGMA_MIN = 0.03
     SIGMA_EPS = 1e-4
 
-    def __init__(self, *, name, path, unloaded_radius, crown_radius, width, radial_stiffness,
-                 radial_damping, fz_nominal, tyreside='SYMMETRIC', transient=True,
-                 low_speed_damping=None, v_low=1.0):
+    def __init__(self, *, name: str | None, path: str, unloaded_radius: float,
+                 crown_radius: float, width: float, radial_stiffness: float,
+                 radial_damping: float, fz_nominal: float, tyreside: str = 'SYMMETRIC',
+                 transient: bool = True, low_speed_damping: float | None = None,
+                 v_low: float = 1.0) -> None:
         self.name = name
         self.path = path
         self.unloaded_radius = float(unloaded_radius)
@@ -83,38 +88,42 @@ class TyreModel:
             low_speed_damping = 0.002 * float(ca / sa)
         self.low_speed_damping = float(low_speed_damping)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f'<{type(self).__name__} {self.model} {self.name!r}>'
 
     # --- to be provided by the models (inputs already clamped and mirrored) --------------
-    def _forces(self, fz, kappa, alpha, gamma, vx, ops):
+    def _forces(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, vx: Value,
+                ops: Backend) -> tuple[Value, Value, Value, Value, Value]:
         raise NotImplementedError
 
-    def _pure(self, fz, kappa, alpha, gamma, ops):
+    def _pure(self, fz: Value, kappa: Value, alpha: Value, gamma: Value,
+              ops: Backend) -> tuple[Value, Value]:
         raise NotImplementedError
 
-    def _relaxation(self, fz, vx, gamma, ops):
+    def _relaxation(self, fz: Value, vx: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         raise NotImplementedError
 
-    def _twisting(self, fz, kappa, alpha, gamma, ops):
+    def _twisting(self, fz: Value, kappa: Value, alpha: Value, gamma: Value,
+                  ops: Backend) -> Value | None:
         """Camber (twisting) part of mz, ISO-W sign; None when the model does not split it."""
         return None
 
-    def _slip_stiffness(self, fz, gamma, ops):
+    def _slip_stiffness(self, fz: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         raise NotImplementedError
 
-    def _pure_slip(self, fz, kappa, alpha, gamma, vx, ops):
+    def _pure_slip(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, vx: Value,
+                   ops: Backend) -> tuple[Value, Value, Value]:
         # Models without a separate pure-slip moment: Mz0 is the moment at kappa = 0.
         fx0, fy0 = self._pure(fz, kappa, alpha, gamma, ops)
         mz0 = self._forces(fz, 0.0 * kappa, alpha, gamma, 10.0 if vx is None else vx, ops)[2]
         return fx0, fy0, mz0
 
-    def at_pressure(self, pressure):
+    def at_pressure(self, pressure: float) -> Self:
         """Return the tyre at inflation pressure ``pressure`` (Pa); only MF 6.x has the terms."""
         raise InputError(f'{self.model} tyres have no inflation-pressure terms', self.path)
 
     # --- public interface ----------------------------------------------------------------
-    def mirror(self, side):
+    def mirror(self, side: str) -> Self:
         """Mount the tyre on ``side`` ('left'/'right'); return self.
 
         The model is mirrored (Fy, Mz, Mx and the inputs alpha, gamma change sign) when the
@@ -125,7 +134,7 @@ class TyreModel:
         self.mirrored = ts in ('LEFT', 'RIGHT') and side in ('LEFT', 'RIGHT') and side != ts
         return self
 
-    def clamp_load(self, fz, ops=None):
+    def clamp_load(self, fz: Value, ops: Backend | None = None) -> Value:
         """Return the load clamped smoothly at a small positive value (N).
 
         ``0.5 (fz + f0 + sqrt((fz - f0)^2 + e^2))`` with ``f0 = FZ_MIN_REL * fz_nominal``
@@ -136,17 +145,18 @@ class TyreModel:
         return ops.smooth_max(fz, self.FZ_MIN_REL * self.fz_nominal,
                               self.FZ_EPS_REL * self.fz_nominal)
 
-    def _load(self, fz, ops, exact):
+    def _load(self, fz: Value, ops: Backend, exact: bool) -> Value:
         # exact: the load as given (floored hard at FZ_MIN_REL Fz0), for tables of the formulas;
         # otherwise the smooth clamp that simulations and Jacobians need.
         if exact:
             return ops.fmax(fz, self.FZ_MIN_REL * self.fz_nominal)
         return self.clamp_load(fz, ops)
 
-    def _odd(self, x):
+    def _odd(self, x: Value) -> Value:
         return -x if self.mirrored else x
 
-    def forces(self, fz, kappa, alpha, gamma, vx=10.0, *, exact_load=False):
+    def forces(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, vx: Value = 10.0, *,
+               exact_load: bool = False) -> tuple[Value, Value, Value, Value, Value]:
         """Return steady-state, combined-slip ``(fx, fy, mz, mx, my)`` (N, N, N m, N m, N m).
 
         ``fz`` (N) normal load, ``kappa`` (-) longitudinal slip, ``alpha`` (rad, ISO: > 0 gives
@@ -154,6 +164,25 @@ class TyreModel:
         forward speed of the contact (used by the speed-dependent terms only). ISO-W axes, see
         the module docstring. ``exact_load``: use ``fz`` as given (floored hard at
         ``FZ_MIN_REL fz_nominal``) instead of the smooth clamp (``clamp_load``).
+
+        Examples
+        --------
+        Sharp's (1971) linear front tyre at its own load: the side force grows at the cornering
+        stiffness C_f1 = 11174 N/rad (ISO sign: a positive slip angle gives a negative fy):
+
+        >>> from mp3_sim.tyre import load_tyre
+        >>> tyre = load_tyre('sharp1971_front')
+        >>> fx, fy, mz, mx, my = tyre.forces(1005.3, 0.0, 1e-4, 0.0)
+        >>> round(fy / 1e-4)
+        -11174
+
+        The same call on CasADi symbols gives an expression, here differentiated exactly:
+
+        >>> import casadi as ca
+        >>> alpha = ca.SX.sym('alpha')
+        >>> fy = tyre.forces(1005.3, 0.0, alpha, 0.0)[1]
+        >>> round(float(ca.Function('dfy', [alpha], [ca.jacobian(fy, alpha)])(0.0)), 6)
+        -11174.0
         """
         ops = ops_for(fz, kappa, alpha, gamma, vx)
         fz = self._load(fz, ops, exact_load)
@@ -161,7 +190,7 @@ class TyreModel:
                                           vx, ops)
         return fx, self._odd(fy), self._odd(mz), self._odd(mx), my
 
-    def twisting_moment(self, fz, kappa, alpha, gamma):
+    def twisting_moment(self, fz: Value, kappa: Value, alpha: Value, gamma: Value) -> Value | None:
         """Return the residual (camber, twisting) part of ``mz`` (N m, ISO-W), or None.
 
         The rest of ``mz`` (pneumatic trail times the side force) is the aligning moment.
@@ -172,14 +201,17 @@ class TyreModel:
                              self._odd(gamma), ops)
         return None if mzr is None else self._odd(mzr)
 
-    def pure_forces(self, fz, kappa, alpha, gamma):
+    def pure_forces(self, fz: Value, kappa: Value, alpha: Value,
+                    gamma: Value) -> tuple[Value, Value]:
         """Return the pure-slip forces ``(fx0(kappa), fy0(alpha, gamma))`` (N), ISO-W."""
         ops = ops_for(fz, kappa, alpha, gamma)
         fz = self.clamp_load(fz, ops)
         fx0, fy0 = self._pure(fz, kappa, self._odd(alpha), self._odd(gamma), ops)
         return fx0, self._odd(fy0)
 
-    def pure_slip_forces(self, fz, kappa, alpha, gamma, vx=None, *, exact_load=False):
+    def pure_slip_forces(self, fz: Value, kappa: Value, alpha: Value, gamma: Value,
+                         vx: Value = None, *,
+                         exact_load: bool = False) -> tuple[Value, Value, Value]:
         """Return pure-slip ``(fx0, fy0, mz0)`` (N, N, N m), ISO-W: Fx0(kappa), Fy0 and Mz0(alpha).
 
         The Magic Formula's pure-slip functions (Pacejka 2012 eqs. 4.E9-4.E49): ``fx0`` ignores
@@ -192,25 +224,36 @@ class TyreModel:
         fx0, fy0, mz0 = self._pure_slip(fz, kappa, self._odd(alpha), self._odd(gamma), vx, ops)
         return fx0, self._odd(fy0), self._odd(mz0)
 
-    def relaxation_lengths(self, fz, vx, gamma):
+    def relaxation_lengths(self, fz: Value, vx: Value, gamma: Value) -> tuple[Value, Value]:
         """Return ``(sigma_kappa, sigma_alpha)`` (m), the relaxation lengths at this state."""
         ops = ops_for(fz, vx, gamma)
         sk, sa = self._relaxation(self.clamp_load(fz, ops), vx, self._odd(gamma), ops)
         return (ops.smooth_max(sk, self.SIGMA_MIN, self.SIGMA_EPS),
                 ops.smooth_max(sa, self.SIGMA_MIN, self.SIGMA_EPS))
 
-    def slip_stiffnesses(self, fz, gamma=0.0):
-        """Return ``(C_kappa, C_alpha)``: |dFx/dkappa| and |dFy/dalpha| at zero slip (N)."""
+    def slip_stiffnesses(self, fz: Value, gamma: Value = 0.0) -> tuple[Value, Value]:
+        """Return ``(C_kappa, C_alpha)``: |dFx/dkappa| and |dFy/dalpha| at zero slip (N).
+
+        Examples
+        --------
+        >>> from mp3_sim.tyre import load_tyre
+        >>> tyre = load_tyre('sharp2004_front_120_70_ZR17_mf61.tir')
+        >>> tyre.model, tyre.fz_nominal
+        ('MF61', 1100.0)
+        >>> [round(float(c)) for c in tyre.slip_stiffnesses(tyre.fz_nominal)]
+        [28538, 16858]
+        """
         ops = ops_for(fz, gamma)
         return self._slip_stiffness(self.clamp_load(fz, ops), self._odd(gamma), ops)
 
-    def steady_slips(self, vsx, vsy, vx):
+    def steady_slips(self, vsx: Value, vsy: Value, vx: Value) -> tuple[Value, Value]:
         """Return the steady-state ``(kappa, alpha)`` from slip velocities (smoothed |V_x|)."""
         ops = ops_for(vsx, vsy, vx)
         speed = relaxation.smoothed_speed(vx, self.v_eps, ops)
         return -vsx / speed, ops.atan(vsy / speed)
 
-    def slip_state_rhs(self, state, vsx, vsy, vx, fz, gamma):
+    def slip_state_rhs(self, state: Value, vsx: Value, vsy: Value, vx: Value, fz: Value,
+                       gamma: Value) -> Value:
         """Return d(state)/dt for ``state = [u, v]``, the contact deflections (m).
 
         ``vsx, vsy`` (m/s) slip velocities of the contact point in ISO-W axes, ``vx`` (m/s)
@@ -224,7 +267,8 @@ class TyreModel:
                                            self.v_eps, ops)
         return ops.vec(du, dv)
 
-    def transient_slips(self, state, vx, fz, gamma, vsx=None, vsy=None):
+    def transient_slips(self, state: Value, vx: Value, fz: Value, gamma: Value, vsx: Value = None,
+                        vsy: Value = None) -> tuple[Value, Value]:
         """Return ``(kappa_t, alpha_t)``, the slips to feed into :meth:`forces`.
 
         ``kappa' = u / sigma_kappa``, ``alpha' = atan(v / sigma_alpha)``. If the slip
@@ -244,7 +288,8 @@ class TyreModel:
                 alpha = alpha + k * vsy / cal
         return kappa, alpha
 
-    def state_for_slips(self, kappa, alpha, fz, vx, gamma):
+    def state_for_slips(self, kappa: Value, alpha: Value, fz: Value, vx: Value,
+                        gamma: Value) -> Value:
         """Return the deflection state ``[u, v]`` (m) in equilibrium with the given slips."""
         ops = ops_for(kappa, alpha, fz, vx, gamma)
         sk, sa = self.relaxation_lengths(fz, vx, gamma)

@@ -26,10 +26,17 @@ References: Sharp, Evangelou & Limebeer (2004) §2; Pacejka (2012) ch. 11; Cossa
 *Motorcycle Dynamics* (2006) ch. 2.
 """
 
+from collections.abc import Sequence
+from typing import Any
+
+from mp3_sim.symbolic import Backend, Value
+
 __all__ = ['toroidal_contact']
 
 
-def toroidal_contact(center, spin_axis, radius, crown_radius, ops):
+def toroidal_contact(center: Sequence[Value], spin_axis: Sequence[Value], radius: Value,
+                     crown_radius: Value,
+                     ops: Backend) -> tuple[Any, Any, Any, tuple[Any, Any]]:
     """Return ``(point, penetration, camber, (x_c, y_c))`` of a toroidal tyre on z = 0.
 
     ``center`` wheel centre (m) and ``spin_axis`` unit axle vector: anything indexable by 0..2

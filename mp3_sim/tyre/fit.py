@@ -20,11 +20,17 @@ symmetric. Errors are reported as RMS and max of the residual divided by Fz (for
 Fz R0 (moments), and in metres for the relaxation length.
 """
 
+from typing import Any
+from collections.abc import Sequence
+
 import numpy as np
 from scipy.optimize import least_squares
+from numpy.typing import NDArray
 
 from mp3_sim.tyre.magic_formula import MagicFormulaTyre, SCALING_KEYS
 from mp3_sim.tyre.tir import TirFile
+from mp3_sim.symbolic import Value
+from mp3_sim.tyre.base import TyreModel
 
 __all__ = ['fit_tir', 'GROUPS']
 
@@ -54,7 +60,7 @@ GROUPS = {
 }
 
 
-def _template(source, fittyp):
+def _template(source: TyreModel, fittyp: int) -> Any:
     t = TirFile('<fit>')
     t.set('MDI_HEADER', 'FILE_TYPE', 'tir')
     t.set('MDI_HEADER', 'FILE_VERSION', 3.0)
@@ -106,13 +112,15 @@ def _template(source, fittyp):
     return t
 
 
-def _rel(res, norm):
+def _rel(res: NDArray[np.float64], norm: Value) -> dict[str, float]:
     r = np.asarray(res) / norm
     return {'rms': float(np.sqrt(np.mean(r ** 2))), 'max': float(np.max(np.abs(r)))}
 
 
-def fit_tir(source, fittyp=61, gamma_max=0.8, alpha_max=0.25, kappa_max=0.3, v_ref=20.0,
-            loads=(0.5, 0.75, 1.0, 1.25, 1.5)):
+def fit_tir(source: TyreModel, fittyp: int = 61, *, gamma_max: float = 0.8,
+            alpha_max: float = 0.25, kappa_max: float = 0.3, v_ref: float = 20.0,
+            loads: Sequence[float] = (0.5, 0.75, 1.0, 1.25, 1.5)
+            ) -> tuple[TirFile, dict[str, dict[str, float]]]:
     """Fit an MF 6.1 (``fittyp=61``) or 6.2 ``.tir`` to ``source``; return (TirFile, report).
 
     ``report[group] = {'rms': .., 'max': ..}``, relative to Fz (forces), Fz R0 (moments);
@@ -123,16 +131,16 @@ def fit_tir(source, fittyp=61, gamma_max=0.8, alpha_max=0.25, kappa_max=0.3, v_r
     p = tyre.p
     r0 = source.unloaded_radius
     fz = np.asarray(loads) * source.fz_nominal
-    report = {}
+    report: dict[str, dict[str, float]] = {}
 
-    def run(group, grid, target, norm, output):
+    def run(group: Any, grid: Any, target: Any, norm: Value, output: Any) -> Any:
         rows = GROUPS[group]
         keys = [r[0] for r in rows]
         x0 = np.array([p[k] for k in keys])
         lo = np.array([r[2] for r in rows])
         hi = np.array([r[3] for r in rows])
 
-        def resid(x):
+        def resid(x: Value) -> Any:
             p.update(zip(keys, x))
             out = output(*grid)
             return np.nan_to_num((out - target) / norm, nan=1e3, posinf=1e3, neginf=-1e3)
@@ -142,8 +150,7 @@ def fit_tir(source, fittyp=61, gamma_max=0.8, alpha_max=0.25, kappa_max=0.3, v_r
         report[group] = _rel(resid(sol.x) * norm, norm)
 
     k = np.linspace(-kappa_max, kappa_max, 41)
-    F, K = np.meshgrid(fz, k, indexing='ij')
-    F, K = F.ravel(), K.ravel()
+    F, K = (x.ravel() for x in np.meshgrid(fz, k, indexing='ij'))
     run('fx', (F, K), source.pure_forces(F, K, 0.0, 0.0)[0], F,
         lambda f, kk: tyre.pure_forces(f, kk, 0.0, 0.0)[0])
     a = np.linspace(-alpha_max, alpha_max, 41)
@@ -169,7 +176,8 @@ def fit_tir(source, fittyp=61, gamma_max=0.8, alpha_max=0.25, kappa_max=0.3, v_r
     return tir, report
 
 
-def _fit_carcass_stiffness(source, tyre, v_ref, report):
+def _fit_carcass_stiffness(source: TyreModel, tyre: MagicFormulaTyre, v_ref: float,
+                           report: dict[str, dict[str, float]]) -> Any:
     """Set the [STRUCTURAL] carcass stiffnesses so the relaxation lengths match ``source``.
 
     C_F = |K| / sigma_source at v_ref, fitted as C0 (1 + P1 dfz + P2 dfz^2) over 0.5-1.5
@@ -192,7 +200,9 @@ def _fit_carcass_stiffness(source, tyre, v_ref, report):
                         'max': float(np.max(np.abs(err)))}
 
 
-def _header(source, fittyp, loads, alpha_max, gamma_max, kappa_max, v_ref, report):
+def _header(source: TyreModel, fittyp: int, loads: Sequence[float], alpha_max: float,
+            gamma_max: float, kappa_max: float, v_ref: float,
+            report: dict[str, dict[str, float]]) -> list[str]:
     """Comment lines of the fitted file: what it was fitted to, over what, and how well."""
     return [
         f'! MF {fittyp / 10:.1f} tyre property file fitted by mp3_sim.tyre.fit (scipy '

@@ -46,12 +46,16 @@ the base class with its own length. No ROS imports.
 File format (YAML, ``format: mp3_stability/linear/1``; documented in config/tyres/README.md).
 """
 
+from typing import Any
+from collections.abc import Mapping
+
 from mp3_sim.errors import InputError
 from mp3_sim.symbolic import ops_for
 from mp3_sim.tyre import relaxation
 from mp3_sim.tyre.base import TyreModel
 from mp3_sim.tyre.mfmc import _number as mfmc_number
 from mp3_sim.tyre.mfmc import read_tyre_document
+from mp3_sim.symbolic import Backend, Value
 
 __all__ = ['LinearTyre', 'read_linear', 'FORMAT']
 
@@ -82,7 +86,8 @@ OPTIONAL_NONE = ('low_speed_damping', 'friction_coefficient')
 FORCE_EPS = 1e-3
 
 
-def _number(node, key, where, unit, lo, lo_open):
+def _number(node: Any, key: str, where: str, unit: str, lo: float | None,
+            lo_open: bool) -> float:
     value = mfmc_number(node, key, where)
     if lo is not None and (value < lo or (lo_open and value == lo)):
         raise InputError(f'{key} = {value:g} out of range, accepted '
@@ -90,7 +95,7 @@ def _number(node, key, where, unit, lo, lo_open):
     return value
 
 
-def read_linear(path):
+def read_linear(path: str) -> tuple[dict[str, Any], dict[str, Any]]:
     """Read a linear-tyre YAML file; return ``(params, doc)``, params a dict of floats.
 
     ``params['load_dependence']`` is 'fixed' or 'proportional'. Raises InputError naming the
@@ -118,7 +123,8 @@ class LinearTyre(TyreModel):
 
     model = 'linear'
 
-    def __init__(self, params, doc=None, name=None, path='<linear>'):
+    def __init__(self, params: Mapping[str, Any], doc: dict[str, Any] | None = None,
+                 name: str | None = None, path: str = '<linear>') -> None:
         """Build from the parameters of :func:`read_linear` (SI units)."""
         self.params = dict(params)
         self.doc = doc
@@ -133,24 +139,25 @@ class LinearTyre(TyreModel):
             low_speed_damping=p['low_speed_damping'], v_low=p['v_low'])
 
     @classmethod
-    def from_file(cls, path, name=None):
+    def from_file(cls, path: str, name: str | None = None) -> 'LinearTyre':
         """Load a linear-tyre YAML file."""
         params, doc = read_linear(path)
         return cls(params, doc, name=name, path=str(path))
 
     # --- model pieces (ISO in, ISO out; inputs already clamped and mirrored) --------------
-    def _scale(self, fz):
+    def _scale(self, fz: Value) -> Any:
         return fz / self.params['fz0'] if self.proportional else 1.0 + 0.0 * fz
 
-    def _camber_ratio(self):
+    def _camber_ratio(self) -> Any:
         return self.params['camber_stiffness'] / self.params['cornering_stiffness']
 
-    def _pure(self, fz, kappa, alpha, gamma, ops):
+    def _pure(self, fz: Value, kappa: Value, alpha: Value, gamma: Value,
+              ops: Backend) -> tuple[Value, Value]:
         p, s = self.params, self._scale(fz)
         return (s * p['longitudinal_stiffness'] * kappa,
                 -s * (p['cornering_stiffness'] * alpha + p['camber_stiffness'] * gamma))
 
-    def _ceiling(self, fz, fx, fy, ops):
+    def _ceiling(self, fz: Value, fx: Value, fy: Value, ops: Backend) -> Any:
         """Return tanh(q)/q, q = |(fx, fy)| / (mu fz) (1 without a friction coefficient)."""
         mu = self.params['friction_coefficient']
         if mu is None:
@@ -158,7 +165,8 @@ class LinearTyre(TyreModel):
         q = ops.sqrt(fx * fx + fy * fy + FORCE_EPS ** 2) / (mu * fz)
         return ops.tanh(q) / q
 
-    def _forces(self, fz, kappa, alpha, gamma, vx, ops):
+    def _forces(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, vx: Value,
+                ops: Backend) -> tuple[Value, Value, Value, Value, Value]:
         p, s = self.params, self._scale(fz)
         fx, fy = self._pure(fz, kappa, alpha, gamma, ops)
         mz = s * (p['aligning_stiffness'] * alpha - p['twisting_stiffness'] * gamma)
@@ -167,18 +175,19 @@ class LinearTyre(TyreModel):
         my = -p['rolling_resistance'] * p['unloaded_radius'] * fz * ops.tanh(vx / self.v_eps)
         return fx, fy, mz, 0.0 * (fz + kappa + alpha + gamma), my
 
-    def _slip_stiffness(self, fz, gamma, ops):
+    def _slip_stiffness(self, fz: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         s = self._scale(fz)
         return (s * self.params['longitudinal_stiffness'],
                 s * self.params['cornering_stiffness'])
 
-    def _relaxation(self, fz, vx, gamma, ops):
+    def _relaxation(self, fz: Value, vx: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         zero = 0.0 * (fz + vx + gamma)
         return (self.params['longitudinal_relaxation_length'] + zero,
                 self.params['relaxation_length'] + zero)
 
     # --- camber drives the lateral deflection too (Sharp's lagged camber force) ----------
-    def slip_state_rhs(self, state, vsx, vsy, vx, fz, gamma):
+    def slip_state_rhs(self, state: Value, vsx: Value, vsy: Value, vx: Value, fz: Value,
+                       gamma: Value) -> Value:
         """Return d(state)/dt for ``state = [u, v]`` (m); camber term in the module docstring."""
         ops = ops_for(state, vsx, vsy, vx, fz, gamma)
         sk, sa = self.relaxation_lengths(fz, vx, gamma)
@@ -188,7 +197,8 @@ class LinearTyre(TyreModel):
         dv = dv + speed * self._camber_ratio() * gamma
         return ops.vec(du, dv)
 
-    def transient_slips(self, state, vx, fz, gamma, vsx=None, vsy=None):
+    def transient_slips(self, state: Value, vx: Value, fz: Value, gamma: Value, vsx: Value = None,
+                        vsy: Value = None) -> tuple[Value, Value]:
         """Return ``(kappa_t, alpha_t)``: the slips that give the relaxed forces with ``gamma``.
 
         ``alpha_t = atan(v / sigma - r_g gamma)`` (module docstring); the low-speed
@@ -200,19 +210,20 @@ class LinearTyre(TyreModel):
         shifted = state[1] / sa - self._camber_ratio() * gamma
         return kappa, alpha - ops.atan(state[1] / sa) + ops.atan(shifted)
 
-    def state_for_slips(self, kappa, alpha, fz, vx, gamma):
+    def state_for_slips(self, kappa: Value, alpha: Value, fz: Value, vx: Value,
+                        gamma: Value) -> Value:
         """Return the deflection state ``[u, v]`` (m) in equilibrium with the given slips."""
         ops = ops_for(kappa, alpha, fz, vx, gamma)
         sk, sa = self.relaxation_lengths(fz, vx, gamma)
         return ops.vec(kappa * sk,
                        (ops.tan(alpha) + self._camber_ratio() * gamma) * sa)
 
-    def cornering_stiffness(self, fz, gamma=0.0):
+    def cornering_stiffness(self, fz: Value, gamma: Value = 0.0) -> Value:
         """Return dFy/dalpha in ISO sign (N/rad, negative for a positive file value)."""
         ops = ops_for(fz, gamma)
         return -self._slip_stiffness(self.clamp_load(fz, ops), gamma, ops)[1]
 
-    def camber_stiffness(self, fz):
+    def camber_stiffness(self, fz: Value) -> Value:
         """Return dFy/dgamma in ISO sign (N/rad, negative: thrust to the lean side)."""
         ops = ops_for(fz)
         return -self._scale(self.clamp_load(fz, ops)) * self.params['camber_stiffness']

@@ -47,9 +47,13 @@ definition of MC_CONTOUR is not public; otherwise 0 (thin disc, car tyre).
 
 import copy
 import math
+from typing import Any
+from collections.abc import Mapping
 
 from mp3_sim.errors import InputError
 from mp3_sim.tyre.base import TyreModel
+from mp3_sim.symbolic import Backend, Value
+from mp3_sim.tyre.tir import TirFile
 
 __all__ = ['MagicFormulaTyre', 'FITTYP_VERSIONS', 'SCALING_KEYS']
 
@@ -65,7 +69,7 @@ _REQUIRED = ('UNLOADED_RADIUS', 'FNOMIN', 'PCX1', 'PDX1', 'PKX1', 'PCY1', 'PDY1'
              'PKY2', 'QBZ1', 'QCZ1', 'QDZ1')
 
 
-def version_of(tir):
+def version_of(tir: TirFile) -> str:
     """Return 'MF52' | 'MF61' | 'MF62' from FITTYP (or PROPERTY_FILE_FORMAT); InputError."""
     if tir.has('FITTYP'):
         raw = tir.get('FITTYP')
@@ -94,7 +98,7 @@ class MagicFormulaTyre(TyreModel):
     ignores USE_MODE.
     """
 
-    def __init__(self, tir, name=None):
+    def __init__(self, tir: TirFile, name: str | None = None) -> None:
         self.tir = tir
         self.version = version_of(tir)
         self.model = self.version
@@ -142,7 +146,7 @@ class MagicFormulaTyre(TyreModel):
             v_low=p.get('VXLOW', 1.0) or 1.0)
 
     @staticmethod
-    def _check_numbers(tir):
+    def _check_numbers(tir: TirFile) -> None:
         for sec_name, sec in tir.sections.items():
             if sec_name in ('MDI_HEADER', 'UNITS', 'MODEL'):
                 continue
@@ -151,7 +155,7 @@ class MagicFormulaTyre(TyreModel):
                     raise InputError(f'bad number {value!r} for {key}', tir.where(key, sec_name))
 
     @staticmethod
-    def _crown_radius(p):
+    def _crown_radius(p: Mapping[str, float]) -> float:
         if 'CROWN_RADIUS' in p:
             return p['CROWN_RADIUS']
         a, b = p.get('MC_CONTOUR_A', 0.0), p.get('MC_CONTOUR_B', 0.0)
@@ -161,7 +165,7 @@ class MagicFormulaTyre(TyreModel):
         return 0.0
 
     # --- shared pieces ------------------------------------------------------------------
-    def _common(self, fz, ops):
+    def _common(self, fz: Value, ops: Backend) -> Any:
         p = self.p
         fz0p = p['LFZO'] * p['FNOMIN']
         dfz = (fz - fz0p) / fz0p
@@ -172,25 +176,25 @@ class MagicFormulaTyre(TyreModel):
         return fz0p, dfz, dpi
 
     @staticmethod
-    def _mf(b, c, d, e, x, ops):
+    def _mf(b: Value, c: Value, d: Value, e: Value, x: Value, ops: Backend) -> Any:
         bx = b * x
         return d * ops.sin(c * ops.atan(bx - e * (bx - ops.atan(bx))))
 
-    def _lmu(self, key, vs=None):
+    def _lmu(self, key: str, vs: Value = None) -> Any:
         # LMU* (4.E7, decay with the slip speed vs when LMUV != 0) and LMU' (4.E8, A_mu = 10).
         lm = self.p[key]
         if self.p.get('LMUV', 0.0) and vs is not None:
             lm = lm / (1.0 + self.p['LMUV'] * vs / (self.p.get('LONGVL') or 16.7))
         return lm, 10.0 * lm / (1.0 + 9.0 * lm)
 
-    def _slip_speed(self, kappa, alpha, vx, ops):
+    def _slip_speed(self, kappa: Value, alpha: Value, vx: Value, ops: Backend) -> Any:
         """Return V_s (m/s) for the LMUV decay, or None when the file has no decay (LMUV 0)."""
         if self.version == 'MF52' or not self.p.get('LMUV', 0.0) or vx is None:
             return None
         # |Vx| exact (not smoothed): the book's V_s; the 1e-16 keeps sqrt differentiable at 0.
         return ops.fabs(vx) * ops.sqrt(kappa * kappa + ops.tan(alpha) ** 2 + 1e-16)
 
-    def _fx0(self, fz, kappa, gamma, ops, vs=None):
+    def _fx0(self, fz: Value, kappa: Value, gamma: Value, ops: Backend, vs: Value = None) -> Any:
         p, v52 = self.p, self.version == 'MF52'
         fz0p, dfz, dpi = self._common(fz, ops)
         g = gamma * p['LGAX'] if v52 else gamma
@@ -212,7 +216,7 @@ class MagicFormulaTyre(TyreModel):
         bx = kxk / (cx * dx)
         return self._mf(bx, cx, dx, ex, kx, ops) + svx, kxk
 
-    def _fy0(self, fz, alpha, gamma, ops, vs=None):
+    def _fy0(self, fz: Value, alpha: Value, gamma: Value, ops: Backend, vs: Value = None) -> Any:
         """Return (Fy0, Kya, By, Cy, muy, SHy, SVy, alpha_star, gamma_star, LMUY*)."""
         p, v52 = self.p, self.version == 'MF52'
         fz0p, dfz, dpi = self._common(fz, ops)
@@ -258,10 +262,12 @@ class MagicFormulaTyre(TyreModel):
         return fy0, kya, by, cy, muy, shy, svy, a, g, lmus
 
     # --- TyreModel hooks ------------------------------------------------------------------
-    def _pure(self, fz, kappa, alpha, gamma, ops):
+    def _pure(self, fz: Value, kappa: Value, alpha: Value, gamma: Value,
+              ops: Backend) -> tuple[Value, Value]:
         return self._fx0(fz, kappa, gamma, ops)[0], self._fy0(fz, alpha, gamma, ops)[0]
 
-    def _pure_slip(self, fz, kappa, alpha, gamma, vx, ops):
+    def _pure_slip(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, vx: Value,
+                   ops: Backend) -> tuple[Value, Value, Value]:
         """Return (Fx0, Fy0, Mz0) of pure slip (4.E9-4.E49): Mz0 = -t0 Fy0 + Mzr0."""
         vs = self._slip_speed(kappa, alpha, vx, ops)
         fx0, kxk = self._fx0(fz, kappa, gamma, ops, vs)
@@ -271,7 +277,7 @@ class MagicFormulaTyre(TyreModel):
                        lmuy, ops)
         return fx0, fy0, mz0
 
-    def at_pressure(self, pressure):
+    def at_pressure(self, pressure: float) -> 'MagicFormulaTyre':
         """Return a copy of this tyre at inflation pressure ``pressure`` (Pa), not INFLPRES."""
         if self.version == 'MF52':
             raise InputError('MF 5.2 (PAC2002) has no inflation-pressure terms', self.path)
@@ -281,19 +287,19 @@ class MagicFormulaTyre(TyreModel):
         other.p = dict(self.p, INFLPRES=float(pressure))
         return other
 
-    def _slip_stiffness(self, fz, gamma, ops):
+    def _slip_stiffness(self, fz: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         kxk = self._fx0(fz, 0.0 * fz, gamma, ops)[1]
         kya = self._fy0(fz, 0.0 * fz, gamma, ops)[1]
         return ops.fabs(kxk), ops.fabs(kya)
 
-    def cornering_stiffness(self, fz, gamma=0.0):
+    def cornering_stiffness(self, fz: Value, gamma: Value = 0.0) -> Value:
         """Return the closed-form Kya (N/rad, ISO sign: negative) at load ``fz``, camber."""
         from mp3_sim.symbolic import ops_for
         ops = ops_for(fz, gamma)
         return self._odd(self._fy0(self.clamp_load(fz, ops), 0.0 * fz, self._odd(gamma),
                                    ops)[1])
 
-    def _relaxation(self, fz, vx, gamma, ops):
+    def _relaxation(self, fz: Value, vx: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         p = self.p
         fz0p, dfz, dpi = self._common(fz, ops)
         r0 = p['UNLOADED_RADIUS']
@@ -317,7 +323,8 @@ class MagicFormulaTyre(TyreModel):
             * (1 + p.get('PCFY3', 0) * dpi)
         return ck / cfx, ca / cfy
 
-    def _forces(self, fz, kappa, alpha, gamma, vx, ops):
+    def _forces(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, vx: Value,
+                ops: Backend) -> tuple[Value, Value, Value, Value, Value]:
         p, v52 = self.p, self.version == 'MF52'
         mode = self.use_mode % 10
         zero = 0.0 * (fz + kappa + alpha + gamma)
@@ -390,12 +397,13 @@ class MagicFormulaTyre(TyreModel):
             return zero, fy, mz, mx, my
         return fx, fy, mz, mx, my
 
-    def _cosmf(self, b, c, e, x, ops):
+    def _cosmf(self, b: Value, c: Value, e: Value, x: Value, ops: Backend) -> Any:
         bx = b * x
         return ops.cos(c * ops.atan(bx - e * (bx - ops.atan(bx))))
 
-    def _mz(self, fz, kappa, alpha, gamma, fx, fy, fyp, kxk, kya, by, cy, shy, svy, a, g, lmuy,
-            ops):
+    def _mz(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, fx: Value, fy: Value,
+            fyp: Value, kxk: Value, kya: Value, by: Value, cy: Value, shy: Value, svy: Value,
+            a: Value, g: Value, lmuy: Value, ops: Backend) -> Any:
         p, v52 = self.p, self.version == 'MF52'
         fz0p, dfz, dpi = self._common(fz, ops)
         r0 = p['UNLOADED_RADIUS']

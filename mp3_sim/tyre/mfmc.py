@@ -47,6 +47,8 @@ Every number is either bare or a mapping ``{value: x, estimate: "why"}`` /
 """
 
 import math
+from typing import Any
+from collections.abc import Mapping
 
 import yaml
 
@@ -54,12 +56,13 @@ from mp3_sim.errors import InputError
 from mp3_sim.parameter_ranges import section_file_ranges
 from mp3_sim.tyre.base import TyreModel
 from mp3_sim.tyre.magic_formula import EQ_EPS
+from mp3_sim.symbolic import Backend, Value
 
 __all__ = ['MFMCTyre', 'read_mfmc', 'write_mfmc', 'FORMAT', 'SCHEMA']
 
 FORMAT = 'mp3_stability/mf-mc/1'
 # Section -> (required keys, optional keys with defaults).
-SCHEMA = {
+SCHEMA: dict[str, tuple[tuple[str, ...], dict[str, float | None]]] = {
     'dimensions': (('unloaded_radius', 'crown_radius'), {'width': 0.0}),
     'vertical': (('fz0', 'radial_stiffness'), {'radial_damping': 200.0}),
     'lateral': (('Cy', 'pDy1', 'pDy2', 'pDy3', 'pEy1', 'pEy2', 'pEy4', 'pKy1', 'pKy2', 'pKy3',
@@ -76,7 +79,7 @@ SCHEMA = {
 }
 
 
-def _number(node, key, where):
+def _number(node: Mapping[str, Any], key: str, where: str) -> Any:
     value = node.get('value') if isinstance(node, dict) else node
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise InputError(f'bad number {value!r} for {key}', where)
@@ -86,7 +89,7 @@ def _number(node, key, where):
     return value
 
 
-def read_mfmc(path):
+def read_mfmc(path: str) -> tuple[dict[str, dict[str, Any]], dict[str, Any]]:
     """Read an MF-MC YAML file; return ``(params, doc)`` with ``params[section][key]`` floats.
 
     ``doc`` is the parsed YAML (kept for writing back, with its notes and estimate flags).
@@ -117,7 +120,7 @@ def read_mfmc(path):
     return params, doc
 
 
-def read_tyre_document(path, fmt, kind):
+def read_tyre_document(path: str, fmt: str, kind: str) -> dict[str, Any]:
     """Parse a YAML tyre file and check its ``format:`` marker; return the mapping.
 
     ``kind`` names the format in the error (``'an MF-MC'``). Raises InputError naming the
@@ -137,7 +140,7 @@ def read_tyre_document(path, fmt, kind):
     return doc
 
 
-def write_mfmc(doc, path=None):
+def write_mfmc(doc: dict[str, Any] | None, path: str | None = None) -> str:
     """Write an MF-MC document (as returned by :func:`read_mfmc`); return the YAML text."""
     text = yaml.safe_dump(doc, sort_keys=False, default_flow_style=None, width=99)
     if path is not None:
@@ -151,7 +154,9 @@ class MFMCTyre(TyreModel):
 
     model = 'MF-MC'
 
-    def __init__(self, params, doc=None, name=None, path='<mf-mc>'):
+    def __init__(self, params: Mapping[str, Mapping[str, Any]],
+                 doc: dict[str, Any] | None = None, name: str | None = None,
+                 path: str = '<mf-mc>') -> None:
         self.params = params
         self.doc = doc
         self.p = {k: v for sec in params.values() for k, v in sec.items()}
@@ -166,23 +171,23 @@ class MFMCTyre(TyreModel):
             v_low=params['low_speed']['v_low'])
 
     @classmethod
-    def from_file(cls, path, name=None):
+    def from_file(cls, path: str, name: str | None = None) -> 'MFMCTyre':
         """Load an MF-MC YAML file."""
         params, doc = read_mfmc(path)
         return cls(params, doc, name=name, path=str(path))
 
     # --- model-frame pieces (alpha, gamma as in Sharp's frame) -------------------------
-    def _kya(self, fz, g, ops):
+    def _kya(self, fz: Value, g: Value, ops: Backend) -> Any:
         p = self.p
         fz0 = p['fz0']
         return p['pKy1'] * fz0 * ops.sin(p['pKy2'] * ops.atan(
             fz / ((p['pKy3'] + p['pKy4'] * g * g) * fz0))) / (1 + p['pKy5'] * g * g)
 
-    def _kyg(self, fz, ops):
+    def _kyg(self, fz: Value, ops: Backend) -> Any:
         p = self.p
         return (p['pKy6'] + p['pKy7'] * (fz - p['fz0']) / p['fz0']) * fz
 
-    def _fy0_model(self, fz, a, g, ops):
+    def _fy0_model(self, fz: Value, a: Value, g: Value, ops: Backend) -> Any:
         p = self.p
         dfz = (fz - p['fz0']) / p['fz0']
         dy = p['pDy1'] * fz * ops.exp(p['pDy2'] * dfz) / (1 + p['pDy3'] * g * g)
@@ -193,7 +198,7 @@ class MFMCTyre(TyreModel):
         return dy * ops.sin(p['Cy'] * ops.atan(ba - ey * (ba - ops.atan(ba)))
                             + p['Cg'] * ops.atan(bgg - p['Eg'] * (bgg - ops.atan(bgg))))
 
-    def _fx0_model(self, fz, k, ops):
+    def _fx0_model(self, fz: Value, k: Value, ops: Backend) -> Any:
         p = self.p
         dfz = (fz - p['fz0']) / p['fz0']
         dx = (p['pDx1'] + p['pDx2'] * dfz) * fz
@@ -202,31 +207,32 @@ class MFMCTyre(TyreModel):
         bk = kxk / (p['Cx'] * dx) * k
         return dx * ops.sin(p['Cx'] * ops.atan(bk - ex * (bk - ops.atan(bk))))
 
-    def _kxk(self, fz, ops):
+    def _kxk(self, fz: Value, ops: Backend) -> Any:
         p = self.p
         dfz = (fz - p['fz0']) / p['fz0']
         return fz * (p['pKx1'] + p['pKx2'] * dfz) * ops.exp(p['pKx3'] * dfz)
 
     # --- TyreModel hooks (ISO in, ISO out) -----------------------------------------------
-    def _pure(self, fz, kappa, alpha, gamma, ops):
+    def _pure(self, fz: Value, kappa: Value, alpha: Value, gamma: Value,
+              ops: Backend) -> tuple[Value, Value]:
         return self._fx0_model(fz, kappa, ops), -self._fy0_model(fz, alpha, gamma, ops)
 
-    def _slip_stiffness(self, fz, gamma, ops):
+    def _slip_stiffness(self, fz: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         return self._kxk(fz, ops), self._kya(fz, gamma, ops)
 
-    def cornering_stiffness(self, fz, gamma=0.0):
+    def cornering_stiffness(self, fz: Value, gamma: Value = 0.0) -> Value:
         """Return the closed-form Kya in ISO sign (N/rad, negative) at ``fz``, ``gamma``."""
         from mp3_sim.symbolic import ops_for
         ops = ops_for(fz, gamma)
         return -self._kya(self.clamp_load(fz, ops), self._odd(gamma), ops)
 
-    def camber_stiffness(self, fz):
+    def camber_stiffness(self, fz: Value) -> Value:
         """Return the closed-form Kyg in ISO sign (N/rad, negative: thrust to the lean side)."""
         from mp3_sim.symbolic import ops_for
         ops = ops_for(fz)
         return -self._kyg(self.clamp_load(fz, ops), ops)
 
-    def _relaxation(self, fz, vx, gamma, ops):
+    def _relaxation(self, fz: Value, vx: Value, gamma: Value, ops: Backend) -> tuple[Value, Value]:
         p = self.p
         # |V| smoothed so that it vanishes at V = 0 (Sharp's law is quoted at V = 0 exactly):
         # V^2 / sqrt(V^2 + eps^2) differs from |V| by < eps^2 / (2|V|).
@@ -235,14 +241,14 @@ class MFMCTyre(TyreModel):
         sk = self._kxk(fz, ops) / p['longitudinal_carcass_stiffness']
         return sk, sa
 
-    def _zero_camber_lateral(self, fz, ops):
+    def _zero_camber_lateral(self, fz: Value, ops: Backend) -> Any:
         """Peak Dy0, cornering stiffness Kya0 and stiffness factor By0 at zero camber."""
         p = self.p
         dy0 = p['pDy1'] * fz * ops.exp(p['pDy2'] * (fz - p['fz0']) / p['fz0'])
         kya0 = self._kya(fz, 0.0, ops)
         return dy0, kya0, kya0 / (p['Cy'] * dy0)
 
-    def _residual_moment(self, fz, k, a, g, ops):
+    def _residual_moment(self, fz: Value, k: Value, a: Value, g: Value, ops: Backend) -> Any:
         """Residual (twisting) moment Mzr = Dr cos(atan(Br a_r,eq)), model frame (N m).
 
         Sharp et al. (2004) eq. for Mzr: Dr from qDz8-11 (camber, normalised by the crown
@@ -261,11 +267,13 @@ class MFMCTyre(TyreModel):
         ar_eq = ar * ops.sqrt(1 + ratio2 / (ar * ar + EQ_EPS ** 2))
         return dr * ops.cos(ops.atan(br * ar_eq))
 
-    def _twisting(self, fz, kappa, alpha, gamma, ops):
+    def _twisting(self, fz: Value, kappa: Value, alpha: Value, gamma: Value,
+                  ops: Backend) -> Value | None:
         # ISO-W sign as _forces returns mz (model frame -> ISO: -Mz)
         return -self._residual_moment(fz, kappa, alpha, gamma, ops)
 
-    def _forces(self, fz, kappa, alpha, gamma, vx, ops):
+    def _forces(self, fz: Value, kappa: Value, alpha: Value, gamma: Value, vx: Value,
+                ops: Backend) -> tuple[Value, Value, Value, Value, Value]:
         p = self.p
         a, g, k = alpha, gamma, kappa
         fz0, r0 = p['fz0'], p['unloaded_radius']

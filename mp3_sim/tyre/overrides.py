@@ -13,13 +13,15 @@ builds a tyre with some of them replaced (:func:`load_tyre_with`), without chang
 import copy
 import functools
 import os
+from typing import Any
+from collections.abc import Mapping
 
 import yaml
 
 from mp3_sim.errors import InputError
 from mp3_sim.parameter_ranges import file_ranges, section_file_ranges
 from mp3_sim.parameter_ranges import tyre_unit as parameter_tyre_unit
-from mp3_sim.tyre import MagicFormulaTyre, MFMCTyre, load_tyre, resolve_tyre_path
+from mp3_sim.tyre import MagicFormulaTyre, MFMCTyre, TyreModel, load_tyre, resolve_tyre_path
 from mp3_sim.tyre.linear import FORMAT as LINEAR_FORMAT
 from mp3_sim.tyre.linear import KEYS as LINEAR_KEYS
 from mp3_sim.tyre.linear import LinearTyre, read_linear
@@ -34,25 +36,25 @@ _POSITIVE = ('unloaded_radius', 'fz0', 'UNLOADED_RADIUS', 'FNOMIN', 'cornering_s
              'relaxation_length', 'longitudinal_stiffness', 'longitudinal_relaxation_length')
 
 
-def is_tir(path):
+def is_tir(path: str) -> bool:
     """Tell whether a tyre file is a ``.tir`` (TNO) file rather than a YAML tyre file."""
     return str(path).lower().endswith('.tir')
 
 
-def _kind(path):
+def _kind(path: str) -> str:
     if is_tir(path):
         return 'tir'
     return 'linear' if _raw(path).get('format') == LINEAR_FORMAT else 'mfmc'
 
 
-def tyre_coefficients(name):
+def tyre_coefficients(name: str) -> dict[str, float]:
     """Return ``{file key: float}`` of every number of a tyre file, SI units (module doc)."""
     path = resolve_tyre_path(name)
     return dict(_coefficients(path, os.path.getmtime(path)))
 
 
 @functools.lru_cache(maxsize=64)
-def _coefficients(path, _mtime):
+def _coefficients(path: str, _mtime: float) -> dict[str, float]:
     # cached per file version: studies ask for the same tyre's coefficients many times
     kind = _kind(path)
     if kind == 'tir':
@@ -64,14 +66,14 @@ def _coefficients(path, _mtime):
             for k, v in keys.items() if v is not None}
 
 
-def tyre_unit(path, key):
+def tyre_unit(path: str, key: str) -> str:
     """Return the SI unit of a file key of the tyre file ``path``."""
     if _kind(path) == 'linear':
         return LINEAR_KEYS.get(key, ('-',))[0]
     return parameter_tyre_unit(*key.split('.', 1)) if '.' in key else '-'
 
 
-def tyre_sources(name):
+def tyre_sources(name: str) -> dict[str, str]:
     """Return ``{file key: source}`` of a YAML tyre file (own source, else its section's)."""
     path = resolve_tyre_path(name)
     if is_tir(path):
@@ -90,22 +92,22 @@ def tyre_sources(name):
     return out
 
 
-def raw_yaml(path):
+def raw_yaml(path: str) -> dict[str, Any]:
     """Return the parsed YAML of ``path`` (a private copy; cached per file version)."""
     return _raw(path)
 
 
-def _raw(path):
+def _raw(path: str) -> Any:
     return copy.deepcopy(_raw_cached(path, os.path.getmtime(path)))
 
 
 @functools.lru_cache(maxsize=64)
-def _raw_cached(path, _mtime):
+def _raw_cached(path: str, _mtime: float) -> Any:
     with open(path, encoding='utf-8') as fh:
         return yaml.safe_load(fh)
 
 
-def tyre_ranges(name, prefix=''):
+def tyre_ranges(name: str, prefix: str = '') -> list[Any]:
     """Return the :class:`ParameterRange` list of a tyre file (``[]`` for ``.tir`` files).
 
     Keys are ``prefix + <file key>``. A coefficient without its own source takes its section's
@@ -121,7 +123,8 @@ def tyre_ranges(name, prefix=''):
     return section_file_ranges(_raw(path), path, prefix=prefix)
 
 
-def load_tyre_with(name, overrides, side=None):
+def load_tyre_with(name: str, overrides: Mapping[str, float],
+                   side: str | None = None) -> TyreModel:
     """Load tyre ``name`` with ``overrides`` ``{file key: float}`` applied (module doc).
 
     The file is read as usual (:func:`mp3_sim.tyre.load_tyre`); the copy gets the new
@@ -138,10 +141,12 @@ def load_tyre_with(name, overrides, side=None):
             raise InputError(f'{key} = {v:g} out of range, accepted > 0', where=path)
     tyre_name = os.path.splitext(os.path.basename(path))[0]
     kind = _kind(path)
+    tyre: TyreModel
     if kind == 'tir':
         tir = read_tir(path)
         for key, v in overrides.items():
-            tir.set(*key.split('.', 1), float(v))
+            section, coefficient = key.split('.', 1)
+            tir.set(section, coefficient, float(v))
         tyre = MagicFormulaTyre(tir, name=tyre_name)
     elif kind == 'linear':
         params, doc = read_linear(path)

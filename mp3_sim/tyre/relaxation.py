@@ -30,25 +30,29 @@ Distance travelled after a step in slip: ``alpha'(s) = alpha (1 - exp(-s / sigma
 constant sigma, i.e. 1 - 1/e of the final value after one relaxation length.
 """
 
+from mp3_sim.symbolic import Backend, Value
+
 __all__ = ['deflection_rhs', 'deflection_to_slips', 'low_speed_gain', 'smoothed_speed']
 
 
-def smoothed_speed(vx, v_eps, ops):
+def smoothed_speed(vx: Value, v_eps: float, ops: Backend) -> Value:
     """Return |V_x| smoothed as sqrt(V_x^2 + v_eps^2) (m/s), never below ``v_eps``."""
     return ops.smooth_abs(vx, v_eps)
 
 
-def deflection_rhs(u, v, vsx, vsy, vx, sigma_kappa, sigma_alpha, v_eps, ops):
+def deflection_rhs(u: Value, v: Value, vsx: Value, vsy: Value, vx: Value, sigma_kappa: Value,
+                   sigma_alpha: Value, v_eps: float, ops: Backend) -> tuple[Value, Value]:
     """Return (du/dt, dv/dt) (m/s) of the contact deflections, see the module docstring."""
     speed = smoothed_speed(vx, v_eps, ops)
     return -vsx - speed * u / sigma_kappa, vsy - speed * v / sigma_alpha
 
 
-def low_speed_gain(vx, k0, v_low, ops):
+def low_speed_gain(vx: Value, k0: Value, v_low: float, ops: Backend) -> Value:
     """Return the low-speed contact damping k_low(V_x) = k0 exp(-(V_x/v_low)^2) (N s/m)."""
     return k0 * ops.exp(-(vx / v_low) ** 2)
 
 
-def deflection_to_slips(u, v, sigma_kappa, sigma_alpha, ops):
+def deflection_to_slips(u: Value, v: Value, sigma_kappa: Value, sigma_alpha: Value,
+                        ops: Backend) -> tuple[Value, Value]:
     """Return the relaxed slips (kappa', alpha') from the deflections (u, v)."""
     return u / sigma_kappa, ops.atan(v / sigma_alpha)

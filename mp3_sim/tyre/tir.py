@@ -37,8 +37,10 @@ missing key is reported by :meth:`TirFile.require` naming the key.
 
 import math
 import re
+from typing import Any
 
 from mp3_sim.errors import InputError
+from mp3_sim.symbolic import Value
 
 __all__ = ['TirFile', 'read_tir', 'write_tir', 'DIMENSIONS', 'UNIT_FACTORS']
 
@@ -70,7 +72,7 @@ SI_UNITS = {'LENGTH': 'meter', 'FORCE': 'newton', 'ANGLE': 'radians', 'MASS': 'k
 _L, _F, _A, _M, _T, _P = range(6)
 
 
-def _dim(**e):
+def _dim(**e: Value) -> Any:
     v = [0] * 6
     for k, n in e.items():
         v['LFAMTP'.index(k)] = n
@@ -105,7 +107,7 @@ DIMENSIONS = {
 _NUM = re.compile(r'^[+-]?(\d+\.?\d*|\.\d+)([eEdD][+-]?\d+)?$')
 
 
-def _split_comment(text):
+def _split_comment(text: str) -> tuple[str, str | None]:
     """Split ``text`` at the first '$' outside quotes; return (body, comment or None)."""
     quote = None
     for i, ch in enumerate(text):
@@ -119,7 +121,7 @@ def _split_comment(text):
     return text, None
 
 
-def parse_value(raw, where):
+def parse_value(raw: str, where: str) -> Any:
     """Parse one value token: float, quoted string, or bare word (as a string)."""
     raw = raw.strip()
     if not raw:
@@ -148,36 +150,39 @@ class TirFile:
     #: Sections that describe the file rather than the tyre: never searched by key alone.
     META_SECTIONS = ('MDI_HEADER', 'UNITS')
 
-    def __init__(self, path='<tir>'):
+    def __init__(self, path: str = '<tir>') -> None:
         self.path = path
-        self.sections = {}
-        self.comments = {}
-        self.tables = {}
-        self.lines = {}
-        self.header = []
+        #: section -> {key: value} (float, or str where the file gives text)
+        self.sections: dict[str, dict[str, Any]] = {}
+        self.comments: dict[tuple[str, str], str] = {}
+        self.tables: dict[str, list[Any]] = {}
+        self.lines: dict[tuple[str | None, str], int] = {}
+        self.header: list[str] = []
 
     # --- access --------------------------------------------------------------------------
-    def _find(self, key):
+    def _find(self, key: str) -> str | None:
         for name, sec in self.sections.items():
             if key in sec and name not in self.META_SECTIONS:
                 return name
         return None
 
-    def has(self, key):
+    def has(self, key: str) -> bool:
         """Return True if ``key`` is present in any section."""
         return self._find(key) is not None
 
-    def get(self, key, default=None, section=None):
+    def get(self, key: str, default: Any = None, section: str | None = None) -> Any:
         """Return ``key`` from ``section`` (default: the first data section holding it)."""
         name = self._find(key) if section is None else section
+        if name is None:
+            return default
         return self.sections.get(name, {}).get(key, default)
 
-    def where(self, key, section=None):
+    def where(self, key: str, section: str | None = None) -> str:
         """Return ``file:line`` of ``key`` (or the file name if the key was not read)."""
         line = self.lines.get((section or self._find(key), key))
         return f'{self.path}:{line}' if line else self.path
 
-    def number(self, key, default=None):
+    def number(self, key: str, default: Any = None) -> float:
         """Return ``key`` as a float; InputError naming file:line if it is not a number."""
         value = self.get(key, default)
         if value is None:
@@ -189,21 +194,21 @@ class TirFile:
                 raise InputError(f'bad number {value!r} for {key}', self.where(key)) from None
         return float(value)
 
-    def require(self, *keys):
+    def require(self, *keys: str) -> None:
         """Raise InputError naming the first missing key."""
         for key in keys:
             if not self.has(key):
                 raise InputError(f'missing key {key}', self.path)
 
-    def set(self, section, key, value, comment=None):
+    def set(self, section: str, key: str, value: Any, comment: str | None = None) -> None:
         """Set ``key`` in ``section`` (created at the end if new)."""
         self.sections.setdefault(section, {})[key] = value
         if comment is not None:
             self.comments[(section, key)] = comment
 
-    def values(self):
+    def values(self) -> dict[str, Any]:
         """Return a flat ``{key: value}`` dict of the data sections' keys (for the models)."""
-        out = {}
+        out: dict[str, Any] = {}
         for name, sec in self.sections.items():
             if name not in self.META_SECTIONS:
                 for key, value in sec.items():
@@ -211,7 +216,7 @@ class TirFile:
         return out
 
 
-def read_tir(path, text=None):
+def read_tir(path: str, text: str | None = None) -> TirFile:
     """Read a ``.tir`` file into a :class:`TirFile`, converting ``[UNITS]`` to SI."""
     if text is None:
         try:
@@ -267,7 +272,7 @@ def read_tir(path, text=None):
     return tir
 
 
-def _to_si(tir):
+def _to_si(tir: TirFile) -> Any:
     units = tir.sections.get('UNITS', {})
     factors = []
     for q in ('LENGTH', 'FORCE', 'ANGLE', 'MASS', 'TIME', 'PRESSURE'):
@@ -296,7 +301,7 @@ def _to_si(tir):
         tir.sections.setdefault('UNITS', {})[q] = si
 
 
-def _fmt(value):
+def _fmt(value: Any) -> str:
     if isinstance(value, str):
         return f"'{value}'"
     v = float(value)
@@ -305,7 +310,7 @@ def _fmt(value):
     return repr(v)
 
 
-def write_tir(tir, path=None):
+def write_tir(tir: TirFile, path: str | None = None) -> str:
     """Write ``tir`` as ASCII ``.tir`` text (SI units); return the text, save if ``path``."""
     out = list(tir.header) if tir.header else ["$ written by mp3_stability (mp3_sim.tyre.tir)"]
     for name, sec in tir.sections.items():
