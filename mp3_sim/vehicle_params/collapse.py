@@ -7,13 +7,14 @@ strings) and the source strings (``None`` for plain-string entries).
 """
 
 import math
+from typing import Any
 
 import yaml
 
 from mp3_sim.errors import InputError
 
 
-def read_yaml(path):
+def read_yaml(path: str) -> dict[str, Any]:
     """Return the top-level mapping of the YAML file ``path`` (InputError naming the line)."""
     try:
         with open(path, encoding='utf-8') as fh:
@@ -33,7 +34,7 @@ def read_yaml(path):
 
 
 
-def number(x, path, key):
+def number(x: object, path: str, key: str) -> float:
     """Return ``x`` as a finite float; InputError naming ``key`` otherwise."""
     if isinstance(x, bool) or not isinstance(x, (int, float)):
         raise InputError(f'{key} must be a number, got {x!r}', where=path)
@@ -43,7 +44,7 @@ def number(x, path, key):
     return x
 
 
-def collapse_value(v, path, key):
+def collapse_value(v: object, path: str, key: str) -> float | str | list[float] | dict[str, float]:
     """Turn a ``value`` (number, list of numbers, flat mapping of numbers) into floats."""
     if isinstance(v, (list, tuple)):
         return [number(x, path, f'{key}[{i}]') for i, x in enumerate(v)]
@@ -54,14 +55,14 @@ def collapse_value(v, path, key):
     return number(v, path, key)
 
 
-def broadcast(value, source):
+def broadcast(value: Any, source: str) -> Any:
     """Return the source tree of ``value``: ``source`` per entry of a mapping, else itself."""
     if isinstance(value, dict):
         return {k: source for k in value}
     return source
 
 
-def collapse(node, path, key=''):
+def collapse(node: Any, path: str, key: str = '') -> tuple[Any, Any]:
     """Return ``(data, sources)`` for a raw YAML subtree; see the module docstring."""
     if isinstance(node, dict):
         if 'value' in node:

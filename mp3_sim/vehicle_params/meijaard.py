@@ -6,6 +6,8 @@ Proc. R. Soc. A 463, 1955-1982, Table 1: 26 numbers in axes x forward, y right, 
 """
 
 import os
+from collections.abc import Mapping
+from typing import Any
 
 from mp3_sim.errors import InputError
 from mp3_sim.vehicle_params.collapse import number
@@ -19,7 +21,7 @@ MEIJAARD_KEYS = ('w', 'c', 'lambda', 'g',
                  'rF', 'mF', 'IFxx', 'IFyy')
 
 
-def _read_parameters(raw, path):
+def _read_parameters(raw: Mapping[str, Any], path: str) -> tuple[dict[str, float], dict[str, str]]:
     """Return the 26 numbers and their source strings (dicts keyed as in Table 1)."""
     params = raw['parameters']
     if not isinstance(params, dict):
@@ -42,7 +44,7 @@ def _read_parameters(raw, path):
     return p, src
 
 
-def from_meijaard(raw, path):
+def from_meijaard(raw: Mapping[str, Any], path: str) -> tuple[dict[str, Any], dict[str, Any]]:
     """Convert a Meijaard-format file (x fwd, y right, z DOWN) to our z-up schema.
 
     Our axes are theirs rotated 180 deg about x (y -> -y, z -> -z). Hence: heights
@@ -53,13 +55,13 @@ def from_meijaard(raw, path):
     """
     p, src = _read_parameters(raw, path)
 
-    def s(*keys, note=''):
+    def s(*keys: str, note: str = '') -> str:
         return '; '.join(src[k] for k in keys) + (f'; {note}' if note else '')
 
     flip = 'z-down to z-up: z = -z_Meijaard'
     flip_i = 'z-down to z-up (180 deg about x): ixz = -Ixz_Meijaard'
 
-    def body(tag):
+    def body(tag: str) -> tuple[dict[str, Any], dict[str, Any]]:
         m, x, z = p[f'm{tag}'], p[f'x{tag}'], -p[f'z{tag}']
         data = {'mass': m, 'com': [x, z],
                 'inertia': {'ixx': p[f'I{tag}xx'], 'iyy': p[f'I{tag}yy'],
@@ -69,7 +71,7 @@ def from_meijaard(raw, path):
                             'izz': s(f'I{tag}zz'), 'ixz': s(f'I{tag}xz', note=flip_i)}}
         return data, srcs
 
-    def wheel(tag):
+    def wheel(tag: str) -> tuple[dict[str, Any], dict[str, Any]]:
         data = {'tyre': 'noslip', 'radius': p[f'r{tag}'], 'mass': p[f'm{tag}'],
                 'ixx': p[f'I{tag}xx'], 'iyy': p[f'I{tag}yy']}
         srcs = {'tyre': None, 'radius': s(f'r{tag}'), 'mass': s(f'm{tag}'),

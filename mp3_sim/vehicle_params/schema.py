@@ -10,8 +10,11 @@ import functools
 import math
 import re
 import warnings
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_sim.dotted import contains, lookup, require
 from mp3_sim.errors import InputError
@@ -30,7 +33,7 @@ FRAMES = ('suspended', 'rigid')
 SUSPENSION_SECTIONS = ('rear_unit', 'rear_suspension', 'front_suspension')
 
 
-def inertia_matrix(inertia):
+def inertia_matrix(inertia: Mapping[str, float]) -> NDArray[np.float64]:
     """Return the 3x3 tensor (kg m^2) of an ``{ixx, iyy, izz, ixz}`` mapping."""
     i = inertia
     return np.array([[i['ixx'], 0.0, i['ixz']],
@@ -46,7 +49,7 @@ _SIZE = re.compile(r'(\d{2,3})_(\d{2})_(?:zr|r|b|d)?(\d{2})', re.IGNORECASE)
 
 
 @functools.lru_cache(maxsize=64)
-def tyre_radius(tyre):
+def tyre_radius(tyre: str) -> float | None:
     """Return the unloaded radius (m) of tyre ``tyre`` by the tyre loader, or None.
 
     None when ``tyre`` names no tyre file (``'noslip'``, a typo: the vehicle file's radius
@@ -60,7 +63,7 @@ def tyre_radius(tyre):
         return None
 
 
-def size_radius(tyre):
+def size_radius(tyre: str) -> float | None:
     """Return the nominal radius (m) from a size in the name (``..._120_70_12`` -> 0.2364)."""
     m = _SIZE.search(tyre or '')
     if not m:
@@ -69,7 +72,7 @@ def size_radius(tyre):
     return 0.5 * rim * 0.0254 + width * 1e-3 * aspect * 1e-2
 
 
-def wheel_radius(wheel, key, path):
+def wheel_radius(wheel: Mapping[str, Any], key: str, path: str) -> float:
     """Radius (m) of wheel section ``wheel``: its ``radius``, else its tyre's, else its size."""
     if 'radius' in wheel:
         return wheel['radius']
@@ -85,7 +88,8 @@ def wheel_radius(wheel, key, path):
 # validation
 
 
-def _num(d, key, path, lo=None, hi=None, lo_open=True, hi_open=True, unit=''):
+def _num(d: dict[str, Any], key: str, path: str, lo: float | None = None, hi: float | None = None,
+         lo_open: bool = True, hi_open: bool = True, unit: str = '') -> float:
     v = require(d, key, path)
     if isinstance(v, (dict, list, str)):
         raise InputError(f'{key} must be a number', where=path)
@@ -99,7 +103,7 @@ def _num(d, key, path, lo=None, hi=None, lo_open=True, hi_open=True, unit=''):
     return v
 
 
-def _str(d, key, path, choices=None):
+def _str(d: dict[str, Any], key: str, path: str, choices: Sequence[str] | None = None) -> str:
     v = require(d, key, path)
     if not isinstance(v, str) or not v:
         raise InputError(f'{key} must be a name (string)', where=path)
@@ -108,7 +112,7 @@ def _str(d, key, path, choices=None):
     return v
 
 
-def _point(d, key, path, above_ground=True):
+def _point(d: dict[str, Any], key: str, path: str, above_ground: bool = True) -> list[float]:
     v = require(d, key, path)
     if not isinstance(v, list) or len(v) != 2:
         raise InputError(f'{key} must be a point [x, z] (m)', where=path)
@@ -117,7 +121,7 @@ def _point(d, key, path, above_ground=True):
     return v
 
 
-def _inertia(d, key, path, massless=False):
+def _inertia(d: dict[str, Any], key: str, path: str, massless: bool = False) -> Any:
     v = require(d, key, path)
     if not isinstance(v, dict):
         raise InputError(f'{key} must be a mapping {{ixx, iyy, izz, ixz}} (kg m^2)', where=path)
@@ -144,7 +148,7 @@ def _inertia(d, key, path, massless=False):
     return v
 
 
-def _body(d, key, path, com_key='com'):
+def _body(d: dict[str, Any], key: str, path: str, com_key: str = 'com') -> float:
     massless_ok = key in MASSLESS_ALLOWED
     m = _num(d, f'{key}.mass', path, lo=0.0, lo_open=not massless_ok, hi=1e5, unit=' kg')
     _point(d, f'{key}.{com_key}', path, above_ground=m > 0.0)
@@ -152,7 +156,7 @@ def _body(d, key, path, com_key='com'):
     return m
 
 
-def _compliance(d, path):
+def _compliance(d: dict[str, Any], path: str) -> None:
     """Check the optional joints frame_twist, rear_twist, rider_lean (SCHEMA.md)."""
     for joint in ('frame_twist', 'rear_twist', 'rider_lean'):
         if not contains(d, joint):
@@ -172,14 +176,14 @@ def _compliance(d, path):
         _rider_remainder(d, path)
 
 
-def _rider_remainder(d, path):
+def _rider_remainder(d: dict[str, Any], path: str) -> None:
     """Refuse an upper body that leaves the rest of the rider a non-physical inertia."""
-    def part(key):
+    def part(key: str) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
         com = np.array(lookup(d, f'{key}.com'), float)
         return (float(lookup(d, f'{key}.mass')), np.array([com[0], 0.0, com[1]]),
                 inertia_matrix(lookup(d, f'{key}.inertia')))
 
-    def steiner(mass, offset):
+    def steiner(mass: float, offset: NDArray[np.float64]) -> NDArray[np.float64]:
         return mass * (offset @ offset * np.eye(3) - np.outer(offset, offset))
     m, c, inertia = part('rider')
     mu, cu, iu = part('rider_lean.upper_body')
@@ -199,14 +203,14 @@ def _rider_remainder(d, path):
                      'inertias', where=path)
 
 
-def wheel_inertia(wheel):
+def wheel_inertia(wheel: Mapping[str, Any]) -> tuple[float, float, float]:
     """Return ``(mass, ixx, iyy)`` of a wheel entry (a spin-only wheel: ``(0, 0, spin)``)."""
     if 'spin_inertia' in wheel:
         return 0.0, 0.0, wheel['spin_inertia']
     return wheel['mass'], wheel['ixx'], wheel['iyy']
 
 
-def _wheel(d, key, path):
+def _wheel(d: dict[str, Any], key: str, path: str) -> float:
     _str(d, f'{key}.tyre', path)
     w = lookup(d, key)
     if 'spin_inertia' in w:
@@ -239,7 +243,7 @@ def _wheel(d, key, path):
     return r
 
 
-def _table(d, key, path):
+def _table(d: dict[str, Any], key: str, path: str) -> None:
     stroke = require(d, f'{key}.stroke', path)
     force = require(d, f'{key}.force', path)
     if not isinstance(stroke, list) or not isinstance(force, list):
@@ -257,17 +261,17 @@ def _table(d, key, path):
                          f'[{stroke[0]:g}, {stroke[-1]:g}] m', where=path)
 
 
-def _length(a, b):
+def _length(a: Sequence[float], b: Any) -> float:
     return math.hypot(a[0] - b[0], a[1] - b[1])
 
 
-def _aero(d, path):
+def _aero(d: dict[str, Any], path: str) -> None:
     _num(d, 'aero.rho', path, lo=0.0, lo_open=False, hi=10.0, unit=' kg/m^3')
     _num(d, 'aero.cd_area', path, lo=0.0, lo_open=False, hi=100.0, unit=' m^2')
     _point(d, 'aero.centre_of_pressure', path)
 
 
-def frame(d, arch, path):
+def frame(d: dict[str, Any], arch: str, path: str) -> str:
     """Return ``frame`` (default 'suspended'); a rigid frame has no suspension sections."""
     if 'frame' not in d:
         return 'suspended'
@@ -280,7 +284,7 @@ def frame(d, arch, path):
     return kind
 
 
-def validate(d, arch, path):
+def validate(d: dict[str, Any], arch: str, path: str) -> None:
     """Check a collapsed tree against SCHEMA.md; raise InputError on the first problem."""
     _num(d, 'gravity', path, lo=0.0, hi=100.0, unit=' m/s^2')
     wheelbase = _num(d, 'wheelbase', path, lo=0.0, hi=10.0, unit=' m')

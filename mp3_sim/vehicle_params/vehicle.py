@@ -4,9 +4,12 @@
 
 import copy
 import math
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import yaml
+from numpy.typing import NDArray
 
 from mp3_sim.dotted import MISSING, assign, contains, leaf_keys, lookup
 from mp3_sim.errors import InputError
@@ -14,6 +17,7 @@ from mp3_sim.vehicle_params.collapse import broadcast, number
 from mp3_sim.vehicle_params.ranges import (TYRE_OVERRIDES, apply_override, override_current,
                                            vehicle_parameter_ranges)
 from mp3_sim.vehicle_params.schema import inertia_matrix, validate, wheel_inertia, wheel_radius
+from mp3_sim.parameter_ranges import ParameterRange
 
 #: Override aliases (``--set steering_damping=2x``) -> dotted keys of the schema.
 ALIASES = {
@@ -41,9 +45,35 @@ class Vehicle:
     Attributes: ``name``, ``architecture`` (``three_wheeler`` | ``two_wheeler`` |
     ``whipple``), ``path`` (the file), ``data`` (nested dict of floats / lists / strings),
     ``sources`` (same shape, the source strings; ``None`` for plain-string entries).
+
+    Examples
+    --------
+    The benchmark bicycle of Meijaard et al. (2007): wheel radii 0.3 m and 0.35 m, masses
+    2 + 85 + 4 + 3 kg:
+
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> bike = load_vehicle('benchmark_bicycle')
+    >>> bike
+    Vehicle('benchmark_bicycle', 'whipple', '.../config/vehicles/benchmark_bicycle.yaml')
+    >>> bike.wheel_radius('rear'), bike.wheel_radius('front'), bike.total_mass()
+    (0.3, 0.35, 94.0)
+    >>> bike.get('wheelbase')
+    1.02
+
+    Overrides give a new, re-validated vehicle (``2x`` scales the file value):
+
+    >>> mp3 = load_vehicle('mp3')
+    >>> mp3.get('steering.damping'), mp3.with_overrides(['steering_damping=2x']).get(
+    ...     'steering.damping')
+    (1.0, 2.0)
+    >>> mp3.with_overrides({'steering.stiffness': 3.0})
+    Traceback (most recent call last):
+    ...
+    mp3_sim.errors.InputError: unknown override key 'steering.stiffness' for vehicle 'mp3' ...
     """
 
-    def __init__(self, name, architecture, path, data, sources):
+    def __init__(self, name: str, architecture: str, path: str, data: dict[str, Any],
+                 sources: dict[str, Any]) -> None:
         """Wrap already collapsed trees; use :func:`load_vehicle` to build one from a file."""
         self.name = name
         self.architecture = architecture
@@ -51,12 +81,12 @@ class Vehicle:
         self.data = data
         self.sources = sources
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         """Show name, architecture and file."""
         return f'Vehicle({self.name!r}, {self.architecture!r}, {self.path!r})'
 
     # --- access ------------------------------------------------------------------------------
-    def get(self, key, default=MISSING):
+    def get(self, key: str, default: object = MISSING) -> Any:
         """Return the value at a dotted key (``'steering.damping'``) or an alias of one.
 
         A missing key returns ``default`` when given, else raises ``KeyError(key)``.
@@ -66,19 +96,19 @@ class Vehicle:
         except KeyError:
             raise KeyError(key) from None
 
-    def source(self, key):
+    def source(self, key: str) -> Any:
         """Return the source string of a dotted key (or alias)."""
         return lookup(self.sources, ALIASES.get(key, key))
 
-    def has(self, key):
+    def has(self, key: str) -> bool:
         """Tell whether a dotted key (or alias) exists in this vehicle."""
         return contains(self.data, ALIASES.get(key, key))
 
-    def leaf_keys(self):
+    def leaf_keys(self) -> list[str]:
         """Return every dotted leaf key of ``data`` (e.g. ``rider.inertia.ixx``)."""
         return list(leaf_keys(self.data))
 
-    def parameter_ranges(self):
+    def parameter_ranges(self) -> list[ParameterRange]:
         """Return the plausible range of every ranged scalar (``SCHEMA.md``, "Ranges").
 
         Returns
@@ -93,7 +123,8 @@ class Vehicle:
         return vehicle_parameter_ranges(self)
 
     # --- overrides ---------------------------------------------------------------------------
-    def with_overrides(self, overrides):
+    def with_overrides(self, overrides: Mapping[str, object] | list[str] | tuple[str, ...] | None
+                       ) -> 'Vehicle':
         """Return a new, re-validated Vehicle with some values replaced or scaled.
 
         ``overrides`` maps a dotted key or an alias (:data:`ALIASES`) to a number, a list, a
@@ -103,6 +134,7 @@ class Vehicle:
         """
         if not overrides:
             return self
+        pairs: list[tuple[str, Any]]
         if isinstance(overrides, (list, tuple)):
             pairs = []
             for item in overrides:
@@ -139,12 +171,12 @@ class Vehicle:
         return Vehicle(self.name, self.architecture, self.path, data, sources)
 
     # --- derived quantities ------------------------------------------------------------------
-    def wheel_radius(self, which):
+    def wheel_radius(self, which: str) -> float:
         """Return the unloaded radius (m) of ``'front'`` or ``'rear'`` wheel (see SCHEMA.md)."""
         wheel = self.data[f'{which}_wheel']
         return wheel_radius(wheel, f'{which}_wheel', self.path)
 
-    def bodies(self):
+    def bodies(self) -> list[dict[str, Any]]:
         """Return every rigid body as dicts ``{name, mass, com: [x, y, z], inertia: 3x3}``.
 
         Three-wheeler front parts are listed twice (``..._left``, ``..._right``; the right one
@@ -155,12 +187,13 @@ class Vehicle:
         d = self.data
         out = []
 
-        def body(name, b, y=0.0, com=None):
+        def body(name: str, b: Mapping[str, Any], y: float = 0.0,
+                 com: Sequence[float] | None = None) -> None:
             x, z = com if com is not None else b['com']
             out.append({'name': name, 'mass': b['mass'], 'com': [x, y, z],
                         'inertia': inertia_matrix(b['inertia'])})
 
-        def wheel(name, w, x, y):
+        def wheel(name: str, w: Mapping[str, Any], x: float, y: float) -> None:
             r = wheel_radius(w, name, self.path)
             m, ixx, iyy = wheel_inertia(w)
             out.append({'name': name, 'mass': m, 'com': [x, y, r],
@@ -195,17 +228,17 @@ class Vehicle:
         body('lower_arm', fl['lower_arm'], com=fl['lower_arm']['pivot'])
         return out
 
-    def total_mass(self):
+    def total_mass(self) -> float:
         """Return the total mass (kg), rider included."""
         return float(sum(b['mass'] for b in self.bodies()))
 
-    def mass_centre(self):
+    def mass_centre(self) -> list[float]:
         """Return the total mass centre ``[x, y, z]`` (m) in the reference configuration."""
         bs = self.bodies()
         m = sum(b['mass'] for b in bs)
         return [float(sum(b['mass'] * b['com'][k] for b in bs) / m) for k in range(3)]
 
-    def static_front_share(self):
+    def static_front_share(self) -> float:
         """Return the static front load share (front vertical load / weight), rigid vehicle.
 
         With the contacts at x = 0 and x = wheelbase in the reference configuration this is
@@ -213,7 +246,7 @@ class Vehicle:
         """
         return self.mass_centre()[0] / self.data['wheelbase']
 
-    def total_inertia(self):
+    def total_inertia(self) -> NDArray[np.float64]:
         """Return the 3x3 inertia tensor (kg m^2) of the whole vehicle about its mass centre."""
         bs = self.bodies()
         g = np.array(self.mass_centre())
@@ -223,7 +256,7 @@ class Vehicle:
             total += b['inertia'] + b['mass'] * (r @ r * np.eye(3) - np.outer(r, r))
         return total
 
-    def summary(self):
+    def summary(self) -> str:
         """Return a short multi-line text: masses, mass centre, load split, geometry."""
         d = self.data
         st = d['steering']
@@ -244,7 +277,8 @@ class Vehicle:
         return '\n'.join(lines)
 
 
-def _range_key_override(data, sources, dotted, key, raw):
+def _range_key_override(data: dict[str, Any], sources: dict[str, Any], dotted: str, key: str,
+                        raw: Any) -> bool:
     """Apply an override by a range key that is not a plain leaf; False if it is none.
 
     Such keys are a point component, a table's rate scale or a tyre coefficient (SCHEMA.md).
@@ -258,7 +292,7 @@ def _range_key_override(data, sources, dotted, key, raw):
     return True
 
 
-def _override_value(key, old, raw):
+def _override_value(key: str, old: Any, raw: Any) -> Any:
     if isinstance(old, str):
         if not isinstance(raw, str) or not raw:
             raise InputError(f"override '{key}' needs a name, got {raw!r}")
