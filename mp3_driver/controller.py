@@ -55,10 +55,16 @@ never commands a non-finite or absurd input; non-finite targets raise InputError
 """
 
 import math
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from mp3_sim.errors import InputError
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
 
 #: Gain schedule against speed (m/s): kp (N m/rad), kd (N m s/rad), cs (N m s/rad on the
 #: steer rate). See the module docstring for how the numbers were chosen.
@@ -94,22 +100,32 @@ DEFAULTS = {
 MAX_LEAN = math.radians(40.0)
 
 
-def lean_limited_speed(radius, gravity=9.81, max_lean=MAX_LEAN):
+def lean_limited_speed(radius: float, gravity: float = 9.81, max_lean: float = MAX_LEAN) -> float:
     """Highest speed (m/s) at which a turn of ``radius`` (m) needs at most ``max_lean`` (rad).
 
     Point-mass steady turn: v^2 / (g |R|) = tan(roll). ``inf`` for straight running.
+
+    Examples
+    --------
+    At 45 deg, v^2 = g R: a 10 m turn at g = 9.81 m/s^2 allows sqrt(98.1) = 9.9 m/s:
+
+    >>> import math
+    >>> round(lean_limited_speed(10.0, max_lean=math.radians(45.0)), 6)
+    9.904544
+    >>> lean_limited_speed(math.inf)
+    inf
     """
     if math.isinf(radius):
         return math.inf
     return math.sqrt(gravity * abs(radius) * math.tan(max_lean))
 
 
-def _wrap(a):
+def _wrap(a: float) -> float:
     """Angle wrapped to (-pi, pi] (rad)."""
     return math.atan2(math.sin(a), math.cos(a))
 
 
-def _finite(x, default=0.0):
+def _finite(x: Any, default: float = 0.0) -> float:
     x = float(x)
     return x if math.isfinite(x) else default
 
@@ -124,7 +140,15 @@ class VirtualDriver:
     gain at every speed).
     """
 
-    def __init__(self, model, speed=10.0, radius=math.inf, gains=None):
+    # set by reset(): None until the first command after it
+    acceleration: float | None
+    _t_prev: float | None
+    _v_ref: float | None
+    _phi_ref: float | None
+    last: dict[str, float]
+
+    def __init__(self, model: 'Model', speed: float = 10.0, radius: float = math.inf, *,
+                 gains: Mapping[str, float] | None = None) -> None:
         """Read the model's indices and vehicle data, set the targets, reset the loops."""
         self.model = model
         self.gains = dict(DEFAULTS)
@@ -154,7 +178,8 @@ class VirtualDriver:
         self.reset()
 
     # ---- targets -------------------------------------------------------------------
-    def set_target(self, speed=None, radius=None, acceleration=None):
+    def set_target(self, speed: float | None = None, radius: float | None = None,
+                   acceleration: float | None = None) -> None:
         """Change the target speed (m/s), path radius (m) and/or ramp acceleration (m/s^2).
 
         ``acceleration`` > 0 makes the speed reference ramp towards the target at that rate
@@ -182,7 +207,7 @@ class VirtualDriver:
                 raise InputError(f'acceleration {acceleration!r}: a finite m/s^2')
             self.acceleration = abs(acceleration) if acceleration != 0 else None
 
-    def set_feedforward(self, torque=0.0):
+    def set_feedforward(self, torque: float = 0.0) -> None:
         """Steering-torque feed-forward (N m), e.g. the trim's ``u[0]`` for the target turn.
 
         Optional: the roll integral finds the steady torque by itself; the feed-forward only
@@ -190,11 +215,11 @@ class VirtualDriver:
         """
         self.ff_torque = _finite(torque)
 
-    def hold(self):
+    def hold(self) -> None:
         """Forget the time of the last call, so the next one integrates nothing (a pause)."""
         self._t_prev = None
 
-    def reset(self):
+    def reset(self) -> None:
         """Clear the integrators and the speed ramp (the next call starts afresh)."""
         self._t_prev = None
         self._v_ref = None
@@ -206,13 +231,13 @@ class VirtualDriver:
         self.last = {}
 
     # ---- helpers ---------------------------------------------------------------------
-    def scheduled(self, speed):
+    def scheduled(self, speed: float) -> tuple[float, ...]:
         """Return (kp, kd, cs) at ``speed`` (m/s) from the schedule (linear interpolation)."""
         s = self.schedule
         v = min(max(speed, s['speed'][0]), s['speed'][-1])
         return tuple(float(np.interp(v, s['speed'], s[k])) for k in ('kp', 'kd', 'cs'))
 
-    def path_error(self, pose):
+    def path_error(self, pose: Sequence[float]) -> tuple[float, float, float]:
         """Return (lateral offset e (m, + left of the path), heading error (rad), curvature)."""
         px, py, psi = (float(c) for c in pose[:3])
         if math.isinf(self.radius):
@@ -226,7 +251,7 @@ class VirtualDriver:
         return sgn * (abs(r) - d), _wrap(psi - psi_path), 1.0 / r
 
     # ---- the control law -------------------------------------------------------------
-    def command(self, t, pose, x):
+    def command(self, t: float, pose: Sequence[float], x: ArrayLike) -> tuple[float, float]:
         """Return (steering torque N m, drive force N) for time ``t`` (s), ``pose`` and state.
 
         ``pose`` = (x, y, psi) of the rear contact (m, m, rad); ``x`` = model state vector.
@@ -258,7 +283,7 @@ class VirtualDriver:
                      'curvature_cmd': k_cmd, 'yaw_rate_cmd': r_cmd, 'roll_ref': phi_ref}
         return self._saturate(tau, force)
 
-    def _speed_reference(self, speed, dt):
+    def _speed_reference(self, speed: float, dt: float) -> tuple[float, float]:
         """Advance the speed reference (a ramp or a step); return (v_ref m/s, a_ref m/s^2)."""
         if self._v_ref is None:
             self._v_ref = speed if self.acceleration else self.target_speed
@@ -275,7 +300,8 @@ class VirtualDriver:
             self._v_ref = self.target_speed
         return self._v_ref, a_ref
 
-    def _curvature_command(self, pose, speed):
+    def _curvature_command(self, pose: Sequence[float],
+                           speed: float) -> tuple[float, float, float]:
         """Loop 1, path -> curvature: (lateral error m, heading error rad, curvature 1/m)."""
         gn = self.gains
         e, h, k_path = self.path_error(pose)
@@ -286,7 +312,8 @@ class VirtualDriver:
         k_max = min(k_max, 1.0 / gn['min_radius'])
         return e, h, min(max(k_cmd, -k_max), k_max)
 
-    def _roll_reference(self, speed, r_cmd, r, dt, roll):
+    def _roll_reference(self, speed: float, r_cmd: float, r: float, dt: float,
+                        roll: float) -> float:
         """Loop 2, curvature -> roll reference (rad): point-mass relation + yaw-rate integral.
 
         ``roll`` (rad): the measured roll, where the rate-limited reference starts after a
@@ -312,7 +339,8 @@ class VirtualDriver:
         self._phi_ref = phi_ref
         return phi_ref
 
-    def _steering_torque(self, speed, roll_error, roll_rate, steer_rate, dt):
+    def _steering_torque(self, speed: float, roll_error: float, roll_rate: float,
+                         steer_rate: float, dt: float) -> float:
         """Loop 3, roll -> steering torque (N m, before saturation)."""
         kp, kd, cs = self.scheduled(speed)
         ki = self.gains['ki_roll'] * kp
@@ -321,7 +349,7 @@ class VirtualDriver:
         return (self.ff_torque - kp * roll_error - ki * self._int_roll - kd * roll_rate
                 - cs * steer_rate)
 
-    def _drive_force(self, speed, v_ref, a_ref, dt):
+    def _drive_force(self, speed: float, v_ref: float, a_ref: float, dt: float) -> float:
         """Loop 4, speed -> drive force (N, before saturation): feed-forward + PI."""
         gn = self.gains
         ev = v_ref - speed
@@ -330,7 +358,7 @@ class VirtualDriver:
         f_ff = self._drag * v_ref ** 2 + gn['crr'] * self.mass * self.g + self.mass * a_ref
         return f_ff + self.mass * (gn['kv'] * ev + gn['kiv'] * self._int_speed)
 
-    def _saturate(self, tau, force):
+    def _saturate(self, tau: float, force: float) -> tuple[float, float]:
         tmax = self.gains['max_torque']
         fmax = self.gains['max_force_g'] * self.mass * self.g
         tau = min(max(_finite(tau), -tmax), tmax)

@@ -41,6 +41,8 @@ import bisect
 import csv
 import math
 import os
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import yaml
 
@@ -63,7 +65,7 @@ _KEYS = {
 class Segment:
     """One term of a channel: ``value(t)`` in the channel's unit, zero outside [start, end)."""
 
-    def __init__(self, kind, spec, where):
+    def __init__(self, kind: str, spec: Mapping[str, Any], where: str) -> None:
         """Check ``spec`` (a mapping of the keys above) for ``kind``; ``where`` names it."""
         if kind not in _KEYS:
             raise InputError(f'unknown type {kind!r} (accepted: {", ".join(_KEYS)})', where)
@@ -103,13 +105,13 @@ class Segment:
                 raise InputError('f0 and f1 must be > 0 Hz', where)
         self.start, self.end = self.t0, self.t0 + self.dur
 
-    def _num(self, spec, key):
+    def _num(self, spec: Mapping[str, Any], key: str) -> float:
         v = spec[key]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             raise InputError(f'{key} = {v!r} is not a finite number', self.where)
         return float(v)
 
-    def _series(self, spec):
+    def _series(self, spec: Mapping[str, Any]) -> None:
         t, v = spec['t'], spec['value']
         if not isinstance(t, list) or not isinstance(v, list) or len(t) != len(v) or not t:
             raise InputError('t and value must be lists of the same, non-zero length',
@@ -127,7 +129,7 @@ class Segment:
         last = self.ts[-1] - self.ts[-2] if len(self.ts) > 1 else 0.0
         self.end = self.ts[-1] + (last if self.interp == 'hold' else 0.0)
 
-    def value(self, t):
+    def value(self, t: float) -> float:
         """Return the segment's value at time ``t`` (s)."""
         if self.kind == 'series':
             return self._series_value(t)
@@ -142,7 +144,7 @@ class Segment:
             return self.amp * math.sin(2 * math.pi * tau / self.dur)
         return self.amp * math.sin(self.chirp_phase(tau) + self.phase)
 
-    def chirp_phase(self, tau):
+    def chirp_phase(self, tau: float) -> float:
         """Phase (rad) of the chirp at ``tau`` s from its start (instantaneous f0 -> f1)."""
         T, f0, f1 = self.dur, self.f0, self.f1
         if self.sweep == 'linear' or f1 == f0:
@@ -150,7 +152,7 @@ class Segment:
         k = f1 / f0
         return 2 * math.pi * f0 * T / math.log(k) * (k ** (tau / T) - 1.0)
 
-    def _series_value(self, t):
+    def _series_value(self, t: float) -> float:
         ts, vs = self.ts, self.vs
         if t < ts[0] or t > self.end or (self.interp == 'hold' and t >= self.end):
             return 0.0
@@ -164,7 +166,8 @@ class Segment:
 class Manoeuvre:
     """A manoeuvre: {channel: [Segment]} and an optional duration (s)."""
 
-    def __init__(self, channels, duration=None, name='manoeuvre'):
+    def __init__(self, channels: Mapping[str, Sequence[Segment]], duration: float | None = None,
+                 name: str = 'manoeuvre') -> None:
         """Build from ``channels`` ({'steering_torque': [Segment], ...})."""
         self.name = name
         self.channels = {c: list(channels.get(c, [])) for c in CHANNELS}
@@ -174,11 +177,11 @@ class Manoeuvre:
             math.inf if any(not math.isfinite(e) for e in ends) else max(finite, default=0.0))
 
     @property
-    def leans(self):
+    def leans(self) -> bool:
         """True when the manoeuvre drives the rider lean torque (a third input)."""
         return bool(self.channels[LEAN_CHANNEL])
 
-    def value(self, t):
+    def value(self, t: float) -> tuple[float, ...]:
         """Return (steering torque N m, drive force N[, rider lean torque N m]) at ``t`` s.
 
         The lean torque is there only when the manoeuvre has segments on it (:attr:`leans`).
@@ -187,8 +190,25 @@ class Manoeuvre:
         return tuple(sum(s.value(t) for s in self.channels[c]) for c in used)
 
     @classmethod
-    def from_dict(cls, data, where='manoeuvre'):
-        """Build from a parsed YAML mapping (see the module docstring)."""
+    def from_dict(cls, data: Mapping[str, Any], where: str = 'manoeuvre') -> 'Manoeuvre':
+        """Build from a parsed YAML mapping (see the module docstring).
+
+        Examples
+        --------
+        A 2 N m steering-torque step at 1 s on a constant 150 N drive force:
+
+        >>> m = Manoeuvre.from_dict({'duration': 5.0,
+        ...                          'steering_torque': [{'type': 'step', 't0': 1.0,
+        ...                                               'amplitude': 2.0}],
+        ...                          'drive_force': [{'type': 'step', 't0': 0.0,
+        ...                                           'amplitude': 150.0}]})
+        >>> m.value(0.5), m.value(1.5), m.leans
+        ((0.0, 150.0), (2.0, 150.0), False)
+        >>> Manoeuvre.from_dict({'steering_torque': [{'type': 'ramp'}]})
+        Traceback (most recent call last):
+        ...
+        mp3_sim.errors.InputError: manoeuvre: steering_torque[0]: ...
+        """
         if not isinstance(data, dict):
             raise InputError('a manoeuvre must be a mapping', where)
         unknown = set(data) - set(CHANNELS) - {'duration', 'name', 'description'}
@@ -215,9 +235,19 @@ class Manoeuvre:
         return cls(channels, duration, str(data.get('name', where)))
 
     @classmethod
-    def from_series(cls, times, torque=None, force=None, interpolation='linear', name='series',
-                    lean_torque=None):
-        """Build from sampled channels (times in s, torque N m, force N, lean torque N m)."""
+    def from_series(cls, times: Sequence[float], torque: Sequence[float] | None = None,
+                    force: Sequence[float] | None = None, *, interpolation: str = 'linear',
+                    name: str = 'series',
+                    lean_torque: Sequence[float] | None = None) -> 'Manoeuvre':
+        """Build from sampled channels (times in s, torque N m, force N, lean torque N m).
+
+        Examples
+        --------
+        >>> ramp = Manoeuvre.from_series([0.0, 1.0, 2.0], torque=[0.0, 4.0, 0.0],
+        ...                              force=[100.0, 100.0, 100.0])
+        >>> ramp.value(0.5), ramp.value(3.0), ramp.duration
+        ((2.0, 100.0), (0.0, 0.0), 2.0)
+        """
         channels = {}
         for c, vals in zip(CHANNELS, (torque, force, lean_torque)):
             if vals is not None and len(times):
@@ -226,7 +256,7 @@ class Manoeuvre:
         return cls(channels, name=name)
 
 
-def _load_csv(path):
+def _load_csv(path: str) -> 'Manoeuvre':
     with open(path, newline='', encoding='utf-8') as fh:
         rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith('#')]
     if not rows:
@@ -236,7 +266,7 @@ def _load_csv(path):
         raise InputError(f'header {",".join(head)!r}: expected time,steering_torque,'
                          'drive_force[,rider_lean_torque] (value columns may be left out)',
                          path)
-    cols = {h: [] for h in head}
+    cols: dict[str, list[float]] = {h: [] for h in head}
     for n, row in enumerate(rows[1:], start=2):
         if len(row) != len(head):
             raise InputError(f'{len(row)} columns, expected {len(head)}', f'{path}:{n}')
@@ -256,7 +286,7 @@ def _load_csv(path):
         raise InputError(str(exc).split(': ', 1)[-1], path) from None
 
 
-def load(path):
+def load(path: str) -> 'Manoeuvre':
     """Load a manoeuvre file (``.yaml``/``.yml`` or ``.csv``); ``InputError`` names the key."""
     path = os.fspath(path)
     if not os.path.isfile(path):

@@ -19,6 +19,8 @@ This module imports no rclpy.
 """
 
 import os
+from collections.abc import Iterator, Mapping, Sequence
+from typing import Any
 
 from mcap.reader import make_reader
 
@@ -29,7 +31,7 @@ from mp3_sim.errors import InputError
 RESULT_MARK = 'json_schema'
 
 
-def parse_remaps(pairs, where='parameter remap'):
+def parse_remaps(pairs: Sequence[str], where: str = 'parameter remap') -> dict[str, str]:
     """Return {from: to} from ``['from:=to', ...]``; refuse malformed pairs naming ``where``."""
     out = {}
     for pair in pairs or []:
@@ -41,7 +43,7 @@ def parse_remaps(pairs, where='parameter remap'):
     return out
 
 
-def _open_reader(path):
+def _open_reader(path: str) -> Any:
     fh = open(path, 'rb')
     try:
         return fh, make_reader(fh)
@@ -58,7 +60,9 @@ class Player:
     to the topic to publish on; ``rate`` is the speed factor (> 0); ``loop`` replays forever.
     """
 
-    def __init__(self, path, topics=(), remap=None, rate=1.0, loop=False):
+    def __init__(self, path: str, topics: Sequence[str] = (), *,
+                 remap: Mapping[str, str] | None = None, rate: float = 1.0,
+                 loop: bool = False) -> None:
         """Open and index ``path``; raise ``InputError`` for a bad file or selection."""
         if not path:
             raise InputError('no recording given', where='parameter file')
@@ -79,21 +83,22 @@ class Player:
         if unknown:
             raise InputError(f'remapped topics {unknown} not in {path}', where='parameter remap')
         # Output topic -> ROS type name ('pkg/msg/Type').
-        self.publications = {}
+        self.publications: dict[str, str] = {}
         for topic in self.topics:
             out = self.remap.get(topic, topic)
             if self.publications.get(out, recorded[topic]) != recorded[topic]:
                 raise InputError(f'{out!r} would carry two types', where='parameter remap')
             self.publications[out] = recorded[topic]
-        self._start_wall = None
+        self._start_wall: int | None = None
         self._offset = 0
-        self._iter = None
-        self._next = None
+        self._iter: Iterator[tuple[str, int, bytes]] | None = None
+        #: the next message to publish: (output topic, shifted log time ns, CDR bytes)
+        self._next: tuple[str, int, bytes] | None = None
         self.loops = 0
         self.published = 0
         self.finished = False
 
-    def _scan(self):
+    def _scan(self) -> dict[str, str]:
         """Return {topic: type} of the cdr channels; set first/last log times and the count."""
         fh = None
         try:
@@ -140,7 +145,7 @@ class Player:
         return types
 
     # --- the schedule ---------------------------------------------------------------------
-    def _messages(self):
+    def _messages(self) -> Iterator[tuple[str, int, bytes]]:
         fh, reader = _open_reader(self.path)
         try:
             for _schema, channel, msg in reader.iter_messages(topics=self.topics,
@@ -149,7 +154,7 @@ class Player:
         finally:
             fh.close()
 
-    def _advance(self):
+    def _advance(self) -> None:
         """Load the next message into ``self._next`` (starting the next pass when looping)."""
         while True:
             if self._iter is None:
@@ -167,23 +172,23 @@ class Player:
             self.loops += 1
             self._offset += self.loop_shift_ns
 
-    def start(self, now_ns):
+    def start(self, now_ns: int) -> None:
         """Start playback at wall (monotonic) time ``now_ns``."""
         self._start_wall = int(now_ns)
         self._advance()
 
     @property
-    def started(self):
+    def started(self) -> bool:
         """True once ``start`` has run."""
         return self._start_wall is not None
 
-    def log_time(self, now_ns):
+    def log_time(self, now_ns: int) -> int:
         """Return the recorded time (ns) that wall time ``now_ns`` maps to."""
         if self._start_wall is None:
             return self.first_ns
         return self.first_ns + int((int(now_ns) - self._start_wall) * self.rate)
 
-    def due(self, now_ns, limit=None):
+    def due(self, now_ns: int, limit: int | None = None) -> list[tuple[str, int, bytes]]:
         """Return the [(topic, log_time_ns, cdr bytes)] due at wall time ``now_ns``, in order.
 
         ``limit`` caps how many are returned per call (the rest stay due for the next call).
@@ -191,7 +196,7 @@ class Player:
         if self._start_wall is None:
             self.start(now_ns)
         horizon = self.log_time(now_ns)
-        out = []
+        out: list[tuple[str, int, bytes]] = []
         while self._next is not None and self._next[1] <= horizon:
             if limit is not None and len(out) >= limit:
                 break
@@ -200,7 +205,7 @@ class Player:
         self.published += len(out)
         return out
 
-    def next_due_wall(self):
+    def next_due_wall(self) -> int | None:
         """Return the wall time (ns) at which the next message falls due, or None."""
         if self._next is None or self._start_wall is None:
             return None

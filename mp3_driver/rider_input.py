@@ -21,6 +21,7 @@ value is kept; ``output`` never returns a non-finite number. No rclpy here.
 
 import math
 import os
+from collections.abc import Sequence
 
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
@@ -31,14 +32,14 @@ from mp3_sim.errors import InputError
 MODES = ('replace', 'add')
 
 
-def _finite(*xs):
+def _finite(*xs: float | None) -> bool:
     return all(x is None or math.isfinite(x) for x in xs)
 
 
 class Shaper:
     """Saturate at +-``limit`` then rate-limit at ``rate`` (units/s) one channel; starts at 0."""
 
-    def __init__(self, limit, rate):
+    def __init__(self, limit: float, rate: float) -> None:
         """``limit`` > 0 and ``rate`` > 0 (``math.inf`` disables either)."""
         if not limit > 0 or not rate > 0:
             raise InputError(f'limit {limit!r} and rate {rate!r} must be > 0')
@@ -47,7 +48,7 @@ class Shaper:
         self.saturated = 0
         self.rate_limited = 0
 
-    def step(self, target, dt):
+    def step(self, target: float, dt: float) -> float:
         """Move towards ``target`` over ``dt`` s; return the new value."""
         clamped = min(max(target, -self.limit), self.limit)
         if clamped != target:
@@ -60,7 +61,7 @@ class Shaper:
         self.value += delta
         return self.value
 
-    def reset(self):
+    def reset(self) -> None:
         """Return to zero at once."""
         self.value = 0.0
 
@@ -68,14 +69,14 @@ class Shaper:
 class _Held:
     """Last good values of a two-channel source, with the time (s) of the last sample."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.torque = 0.0
         self.force = 0.0
-        self.stamp = None
+        self.stamp: float | None = None
         self.messages = 0
         self.dropped = 0
 
-    def update(self, torque, force, now):
+    def update(self, torque: float | None, force: float | None, now: float) -> bool:
         self.messages += 1
         if not _finite(torque, force):
             self.dropped += 1
@@ -87,7 +88,7 @@ class _Held:
         self.stamp = now
         return True
 
-    def age(self, now):
+    def age(self, now: float) -> float:
         return math.inf if self.stamp is None else now - self.stamp
 
 
@@ -98,8 +99,11 @@ class RiderInput:
     ``rates`` are (steering torque, drive force) pairs in N m, N and N m/s, N/s.
     """
 
-    def __init__(self, mode='replace', limits=(60.0, 5000.0), rates=(600.0, 50000.0),
-                 timeout=0.2, manoeuvre=None, start_delay=0.0, loop=False):
+    def __init__(self, mode: str = 'replace', *,
+                 limits: tuple[float, float] = (60.0, 5000.0),
+                 rates: tuple[float, float] = (600.0, 50000.0), timeout: float = 0.2,
+                 manoeuvre: Manoeuvre | None = None, start_delay: float = 0.0,
+                 loop: bool = False) -> None:
         """Set up; ``manoeuvre`` None means a live source (``set_live``)."""
         if mode not in MODES:
             raise InputError(f'mode {mode!r} (accepted: {", ".join(MODES)})')
@@ -114,8 +118,8 @@ class RiderInput:
         self.loop = bool(loop)
         self.live = _Held()
         self.driver = _Held()
-        self.start = None
-        self.last_tick = None
+        self.start: float | None = None
+        self.last_tick: float | None = None
         self.stale = manoeuvre is None
         self.watchdog_trips = 0
         self.driver_timeouts = 0
@@ -123,21 +127,23 @@ class RiderInput:
         self.outputs = 0
 
     # --- inputs ---------------------------------------------------------------------------
-    def set_live(self, torque=None, force=None, now=0.0):
+    def set_live(self, torque: float | None = None, force: float | None = None,
+                 now: float = 0.0) -> bool:
         """Take a live sample (either channel may be None: unchanged); False if dropped."""
         return self.live.update(torque, force, now)
 
-    def set_driver(self, torque=None, force=None, now=0.0):
+    def set_driver(self, torque: float | None = None, force: float | None = None,
+                   now: float = 0.0) -> bool:
         """Take the virtual driver's output (mode ``add``); False if dropped as non-finite."""
         return self.driver.update(torque, force, now)
 
     @property
-    def dropped(self):
+    def dropped(self) -> int:
         """Non-finite samples dropped so far (live source and driver)."""
         return self.live.dropped + self.driver.dropped
 
     # --- output ---------------------------------------------------------------------------
-    def target(self, now):
+    def target(self, now: float) -> tuple[float, ...]:
         """Return the unshaped injected input (N m, N) at ``now`` s."""
         if self.manoeuvre is not None:
             if self.start is None:
@@ -153,7 +159,7 @@ class RiderInput:
         self.stale = stale
         return (0.0, 0.0) if stale else (self.live.torque, self.live.force)
 
-    def output(self, now):
+    def output(self, now: float) -> tuple[float, float]:
         """Return the (steering torque N m, drive force N) to publish at ``now`` s."""
         dt = 0.0 if self.last_tick is None else now - self.last_tick
         if dt < 0:
@@ -183,7 +189,7 @@ class RiderInput:
         self.outputs += 1
         return out[0], out[1]
 
-    def status(self):
+    def status(self) -> tuple[int, str, dict[str, object]]:
         """Return (level 0 OK | 1 WARN, message, {key: value}) for diagnostics."""
         values = {
             'mode': self.mode,
@@ -206,7 +212,7 @@ class RiderInput:
         return 0, 'ok', values
 
 
-def mcap_manoeuvre(path, torque_topic, force_topic):
+def mcap_manoeuvre(path: str, torque_topic: str, force_topic: str) -> tuple[Manoeuvre, int]:
     """Build a zero-order-hold ``Manoeuvre`` from the recorded inputs of an MCAP file.
 
     ``torque_topic``/``force_topic`` carry std_msgs/Float64 (``data``) or
@@ -217,7 +223,7 @@ def mcap_manoeuvre(path, torque_topic, force_topic):
     if not os.path.isfile(path):
         raise InputError(f'no such file {path!r}', where='parameter file')
     topics = (torque_topic, force_topic)
-    series = ([], []), ([], [])
+    series: tuple[tuple[list[float], list[float]], ...] = ([], []), ([], [])
     skipped = 0
     try:
         with open(path, 'rb') as fh:
@@ -227,7 +233,7 @@ def mcap_manoeuvre(path, torque_topic, force_topic):
                 for channel_index, topic in enumerate(topics):
                     if channel.topic != topic:
                         continue
-                    if schema.name.endswith('WrenchStamped'):
+                    if schema is not None and schema.name.endswith('WrenchStamped'):
                         w = ros.wrench
                         v = w.torque.z if channel_index == 0 else w.force.x
                     else:
@@ -244,7 +250,7 @@ def mcap_manoeuvre(path, torque_topic, force_topic):
     if not any(ts for ts, _v in series):
         raise InputError(f'no samples on {torque_topic} or {force_topic}', where=path)
     t0 = min(ts[0] for ts, _v in series if ts)
-    chans = {}
+    chans: dict[str, tuple[list[float], list[float]]] = {}
     for key, (ts, vs) in zip(('steering_torque', 'drive_force'), series):
         chans[key] = _dedupe([(t - t0) * 1e-9 for t in ts], vs)
     # Hold each channel's last sample up to the end of the recording.
@@ -262,9 +268,10 @@ def mcap_manoeuvre(path, torque_topic, force_topic):
     return m, skipped
 
 
-def _dedupe(ts, vs):
+def _dedupe(ts: Sequence[float], vs: Sequence[float]) -> tuple[list[float], list[float]]:
     """Keep the last sample of equal times, so that the series time increases strictly."""
-    out_t, out_v = [], []
+    out_t: list[float] = []
+    out_v: list[float] = []
     for t, v in zip(ts, vs):
         if out_t and t <= out_t[-1]:
             out_v[-1] = v

@@ -66,7 +66,7 @@ class ReplayNode(Node):
         period = p.get('tick_period', 0.001, float, lambda x: 1e-4 <= x <= 1.0,
                        '1e-4 .. 1 s', 'send period (s)')
         depth = p.get('qos_depth', 1000, int, positive, '> 0')
-        self.player = Player(path, topics, remap, rate, loop)
+        self.player = Player(path, topics, remap=remap, rate=rate, loop=loop)
         if not topics:       # all topics: leave out those whose type is not installed here
             missing = [t for t in self.player.topics
                        if not _installed(self.player.publications[remap.get(t, t)])]
@@ -74,7 +74,7 @@ class ReplayNode(Node):
                 self.get_logger().warn(f'not replaying {missing}: their message types are '
                                        'not installed (select them to get an error)')
                 self.player = Player(path, [t for t in self.player.topics if t not in missing],
-                                     remap, rate, loop)
+                                     remap=remap, rate=rate, loop=loop)
         self.pubs = {}
         for topic, type_name in sorted(self.player.publications.items()):
             self.pubs[topic] = self.create_publisher(message_class(type_name), topic, depth)

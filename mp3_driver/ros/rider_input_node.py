@@ -102,7 +102,8 @@ class RiderInputNode(Node):
             manoeuvre = load(path)
         elif source == 'mcap':
             manoeuvre, self.skipped = mcap_manoeuvre(path, mcap_torque, mcap_force)
-        self.core = RiderInput(mode, lim, rates, timeout, manoeuvre, start_delay, loop)
+        self.core = RiderInput(mode, limits=lim, rates=rates, timeout=timeout,
+                               manoeuvre=manoeuvre, start_delay=start_delay, loop=loop)
         self.started = manoeuvre is None        # a live source runs at once
 
         if source == 'topic':
