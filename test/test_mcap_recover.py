@@ -18,7 +18,7 @@ _WRITER = textwrap.dedent('''
     from sensor_msgs.msg import JointState
     from mp3_analysis.ros.mcap_ros import RosMcapLogger as McapLogger
     log = McapLogger(sys.argv[1])
-    log.attach('params.yaml', 'a: 1', 'application/yaml', 0)
+    log.attach('params.yaml', 'a: 1', media_type='application/yaml', log_time_ns=0)
     n = int(sys.argv[2])
     for i in range(n):
         log.write_ros('/mp3/joint_states',

@@ -34,6 +34,8 @@ import math
 import os
 import re
 import sys
+from collections.abc import Callable, Iterator, Mapping
+from typing import IO, Any, Literal, cast
 
 from mcap.writer import CompressionType, Writer
 # The CDR encoder that mcap_ros2's own writer uses; it works from the .msg text alone, so the
@@ -72,7 +74,7 @@ _BUILTIN_TYPES = frozenset((
 _TYPE_RE = re.compile(r'^([A-Za-z][A-Za-z0-9_]*(?:/[A-Za-z][A-Za-z0-9_]*){0,2})')
 
 
-def split_type(type_name):
+def split_type(type_name: str) -> tuple[str, str]:
     """Split ``pkg/msg/Type`` or ``pkg/Type`` into (pkg, Type)."""
     parts = type_name.split('/')
     if len(parts) == 3 and parts[1] == 'msg':
@@ -82,7 +84,7 @@ def split_type(type_name):
     raise InputError(f'not a ROS message type name: {type_name!r} (expected pkg/msg/Type)')
 
 
-def _share_dirs():
+def _share_dirs() -> list[str]:
     """Yield the share/ directories of the ament prefixes, then of the running venv."""
     seen = []
     for prefix in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep):
@@ -100,7 +102,7 @@ KNOWN_DEFINITIONS = {
 
 
 @functools.lru_cache(maxsize=None)
-def _msg_file_text(pkg, name):
+def _msg_file_text(pkg: str, name: str) -> str:
     for share in _share_dirs():
         path = os.path.join(share, pkg, 'msg', name + '.msg')
         if os.path.isfile(path):
@@ -112,7 +114,7 @@ def _msg_file_text(pkg, name):
                      '(is AMENT_PREFIX_PATH set?)')
 
 
-def _dependencies(pkg, text):
+def _dependencies(pkg: str, text: str) -> Iterator[tuple[str, str]]:
     """Yield the (pkg, Type) of every complex field type in a ``.msg`` text, in order."""
     for raw in text.splitlines():
         line = raw.split('#', 1)[0].strip()
@@ -135,7 +137,7 @@ def _dependencies(pkg, text):
 
 
 @functools.lru_cache(maxsize=None)
-def message_definition(type_name):
+def message_definition(type_name: str) -> str:
     """Return the full ``ros2msg`` definition of ``pkg/msg/Type``, dependencies included.
 
     The text is the type's own ``.msg`` file, followed by each nested type (depth first, each
@@ -144,9 +146,10 @@ def message_definition(type_name):
     """
     pkg, name = split_type(type_name)
     root = _msg_file_text(pkg, name)
-    order, seen = [], {(pkg, name)}
+    order: list[tuple[tuple[str, str], str]] = []
+    seen = {(pkg, name)}
 
-    def visit(p, text):
+    def visit(p: str, text: str) -> None:
         for dep in _dependencies(p, text):
             if dep not in seen:
                 seen.add(dep)
@@ -162,7 +165,7 @@ def message_definition(type_name):
 
 
 @functools.lru_cache(maxsize=None)
-def type_hash(type_name):
+def type_hash(type_name: str) -> str:
     """Return the RIHS01 type hash of ``pkg/msg/Type`` from its installed ``.json``, or ''."""
     pkg, name = split_type(type_name)
     for share in _share_dirs():
@@ -180,12 +183,12 @@ def type_hash(type_name):
 
 
 @functools.lru_cache(maxsize=None)
-def _encoder(full_type):
+def _encoder(full_type: str) -> Callable[[Mapping[str, Any]], bytes]:
     """CDR encoder (fields dict -> bytes) of ``pkg/msg/Type``, from its definition text."""
     return serialize_dynamic(full_type, message_definition(full_type))[full_type]
 
 
-def _json_default(obj):
+def _json_default(obj: Any) -> Any:
     """Convert NumPy scalars and arrays (and other sequences) for ``json.dumps``."""
     if hasattr(obj, 'tolist'):
         return obj.tolist()
@@ -194,7 +197,7 @@ def _json_default(obj):
     raise TypeError(f'{type(obj).__name__} is not JSON serializable')
 
 
-def _finite(obj):
+def _finite(obj: Any) -> Any:
     """Replace NaN and inf by None: JSON has no such numbers and Foxglove rejects them."""
     if isinstance(obj, float):
         return obj if math.isfinite(obj) else None
@@ -214,11 +217,11 @@ class _UnbufferedFile:
     chunk in the process; this object is not a RawIOBase, so it is used as it is.
     """
 
-    def __init__(self, path):
+    def __init__(self, path: str) -> None:
         self._fh = open(path, 'wb', buffering=0)
         self._pos = 0
 
-    def write(self, data):
+    def write(self, data: bytes | memoryview) -> int:
         view = memoryview(data)
         while view:
             n = self._fh.write(view)
@@ -226,17 +229,17 @@ class _UnbufferedFile:
         self._pos += len(data)
         return len(data)
 
-    def tell(self):
+    def tell(self) -> int:
         return self._pos
 
-    def flush(self):
+    def flush(self) -> None:
         pass
 
-    def close(self):
+    def close(self) -> None:
         self._fh.close()
 
 
-def _check_time(log_time_ns):
+def _check_time(log_time_ns: int) -> int:
     if isinstance(log_time_ns, bool) or not isinstance(log_time_ns, int) or log_time_ns < 0:
         raise ValueError(f'log_time_ns must be a non-negative int (ns), got {log_time_ns!r}')
     return log_time_ns
@@ -248,9 +251,25 @@ class McapLogger:
     ``McapLogger(path)`` creates (or truncates) ``path``. Use it as a context manager or call
     ``close()``, which writes the summary and index; a file left without them (a killed
     process) is repaired by ``mp3-stability mcap-recover``.
+
+    Examples
+    --------
+    A JSON result written to a temporary file and read back with mcap's own reader (NaN is
+    written as null):
+
+    >>> import json, os, tempfile
+    >>> from mcap.reader import make_reader
+    >>> path = os.path.join(tempfile.mkdtemp(), 'run.mcap')
+    >>> with McapLogger(path) as log:
+    ...     log.write_json('/mp3/analysis/eigen', {'speed_mps': 5.0, 're': float('nan')}, 1_000)
+    ...     log.write_ros_fields('/mp3/speed', 'std_msgs/msg/Float64', {'data': 5.0}, 2_000)
+    >>> with open(path, 'rb') as fh:
+    ...     [(c.topic, m.log_time) for _s, c, m in make_reader(fh).iter_messages()]
+    [('/mp3/analysis/eigen', 1000), ('/mp3/speed', 2000)]
     """
 
-    def __init__(self, path, chunk_size=CHUNK_SIZE, compression='zstd', library=LIBRARY):
+    def __init__(self, path: str | os.PathLike[str], *, chunk_size: int = CHUNK_SIZE,
+                 compression: str = 'zstd', library: str = LIBRARY) -> None:
         """Open ``path``; ``chunk_size`` in bytes (uncompressed), ``compression`` zstd|lz4|none."""
         comp = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4,
                 'none': CompressionType.NONE}.get(compression)
@@ -258,24 +277,29 @@ class McapLogger:
             raise InputError(f'compression {compression!r}: expected zstd, lz4 or none')
         self.path = str(path)
         self._file = _UnbufferedFile(self.path)
-        self._writer = Writer(self._file, chunk_size=int(chunk_size), compression=comp)
+        # the Writer takes any object with write/tell/flush (its stubs say IO)
+        self._writer = Writer(cast(IO[bytes], self._file), chunk_size=int(chunk_size),
+                              compression=comp)
         self._writer.start(profile=PROFILE, library=library)
-        self._schemas = {}      # (name, encoding, data) -> schema id
-        self._channels = {}     # topic -> (channel id, type name, message encoding)
-        self._sequence = {}
-        self._times = {}        # channel id -> [count, first log time, last log time]
+        self._schemas: dict[tuple[str, str, bytes], int] = {}   # (name, encoding, data) -> id
+        #: topic -> (channel id, type name, message encoding)
+        self._channels: dict[str, tuple[int, str, str]] = {}
+        self._sequence: dict[int, int] = {}
+        self._times: dict[int, list[int]] = {}   # channel id -> [count, first, last log time]
         self.message_count = 0
         self._closed = False
 
     # --- registration ---------------------------------------------------------------------
-    def _schema(self, name, encoding, data):
+    def _schema(self, name: str, encoding: str, data: bytes) -> int:
         key = (name, encoding, data)
         sid = self._schemas.get(key)
         if sid is None:
             sid = self._schemas[key] = self._writer.register_schema(name, encoding, data)
         return sid
 
-    def _channel(self, topic, type_name, encoding, make_schema, metadata=None):
+    def _channel(self, topic: str, type_name: str, encoding: str,
+                 make_schema: Callable[[], tuple[str, str, bytes]],
+                 metadata: Mapping[str, str] | None = None) -> int:
         entry = self._channels.get(topic)
         if entry is not None:
             if entry[1] != type_name or entry[2] != encoding:
@@ -283,12 +307,13 @@ class McapLogger:
                                  f'not {type_name} ({encoding})')
             return entry[0]
         sid = self._schema(*make_schema())
-        cid = self._writer.register_channel(topic, encoding, sid, metadata or {})
+        cid = self._writer.register_channel(topic, encoding, sid, dict(metadata or {}))
         self._channels[topic] = (cid, type_name, encoding)
         self._sequence[cid] = 0
         return cid
 
-    def ros_channel(self, topic, type_name, qos_yaml=None, metadata=None):
+    def ros_channel(self, topic: str, type_name: str, qos_yaml: str | None = None,
+                    metadata: Mapping[str, str] | None = None) -> int:
         """Register ``topic`` as a ROS channel of ``pkg/msg/Type``; return the channel id.
 
         ``qos_yaml`` is rosbag2's ``offered_qos_profiles`` text (default: the ROS default
@@ -305,7 +330,7 @@ class McapLogger:
             lambda: (full, 'ros2msg', message_definition(full).encode('utf-8')), meta)
 
     # --- writing --------------------------------------------------------------------------
-    def _add(self, cid, data, log_time_ns, publish_time_ns):
+    def _add(self, cid: int, data: Any, log_time_ns: int, publish_time_ns: int | None) -> None:
         self._check_open()
         _check_time(log_time_ns)
         seq = self._sequence[cid] = self._sequence[cid] + 1
@@ -317,12 +342,14 @@ class McapLogger:
         times[0] += 1
         times[1], times[2] = min(times[1], log_time_ns), max(times[2], log_time_ns)
 
-    def write_ros_raw(self, topic, type_name, data, log_time_ns, publish_time_ns=None):
+    def write_ros_raw(self, topic: str, type_name: str, data: Any, log_time_ns: int,
+                      publish_time_ns: int | None = None) -> None:
         """Write CDR bytes ``data`` of type ``pkg/msg/Type`` on ``topic`` at ``log_time_ns``."""
         self._check_open()
         self._add(self.ros_channel(topic, type_name), data, log_time_ns, publish_time_ns)
 
-    def write_ros_fields(self, topic, type_name, fields, log_time_ns, publish_time_ns=None):
+    def write_ros_fields(self, topic: str, type_name: str, fields: Mapping[str, Any],
+                         log_time_ns: int, publish_time_ns: int | None = None) -> None:
         """Encode ``fields`` as a ``pkg/msg/Type`` message (CDR) and write it on ``topic``.
 
         Parameters
@@ -340,7 +367,8 @@ class McapLogger:
         full = f'{pkg}/msg/{name}'
         self.write_ros_raw(topic, full, _encoder(full)(fields), log_time_ns, publish_time_ns)
 
-    def write_json(self, topic, obj, log_time_ns, schema=None):
+    def write_json(self, topic: str, obj: Any, log_time_ns: int, *,
+                   schema: Mapping[str, Any] | None = None) -> None:
         """Write ``obj`` as JSON text in a ``std_msgs/msg/String`` message (CDR) on ``topic``.
 
         Parameters
@@ -364,7 +392,9 @@ class McapLogger:
                           separators=(',', ':'))
         self._add(cid, _encoder(RESULT_TYPE)({'data': text}), log_time_ns, None)
 
-    def attach(self, name, data, media_type='application/octet-stream', log_time_ns=None):
+    def attach(self, name: str, data: bytes | str, *,
+               media_type: str = 'application/octet-stream',
+               log_time_ns: int | None = None) -> None:
         """Attach a file (``data`` bytes or str) named ``name``; log time in ns (default now)."""
         self._check_open()
         if isinstance(data, str):
@@ -375,34 +405,35 @@ class McapLogger:
                                     _check_time(log_time_ns),
                                     name=name, media_type=media_type, data=bytes(data))
 
-    def attach_parameters(self, node_name, parameters, log_time_ns=None):
+    def attach_parameters(self, node_name: str, parameters: Mapping[str, Any], *,
+                          log_time_ns: int | None = None) -> None:
         """Attach a node's parameters ({name: value}) as a ``ros__parameters`` YAML file."""
         text = yaml.safe_dump({node_name: {'ros__parameters': dict(parameters)}},
                               sort_keys=True)
         self.attach(f'{node_name.strip("/").replace("/", "_")}_parameters.yaml', text,
-                    'application/yaml', log_time_ns)
+                    media_type='application/yaml', log_time_ns=log_time_ns)
 
-    def add_metadata(self, name, data):
+    def add_metadata(self, name: str, data: Mapping[str, object]) -> None:
         """Write a metadata record ``name`` with string key/values ``data``."""
         self._check_open()
         self._writer.add_metadata(name, {str(k): str(v) for k, v in data.items()})
 
-    def flush(self):
+    def flush(self) -> None:
         """Finish the chunk in progress and hand it to the operating system."""
         self._check_open()
         self._writer.flush()
 
     # --- life cycle -----------------------------------------------------------------------
-    def _check_open(self):
+    def _check_open(self) -> None:
         if self._closed:
             raise ValueError(f'{self.path}: the MCAP logger is closed')
 
     @property
-    def closed(self):
+    def closed(self) -> bool:
         """True once ``close()`` has run."""
         return self._closed
 
-    def close(self):
+    def close(self) -> None:
         """Write the last chunk, the summary, the index and the footer; idempotent."""
         if self._closed:
             return
@@ -414,7 +445,7 @@ class McapLogger:
         finally:
             self._file.close()
 
-    def _bag_metadata(self):
+    def _bag_metadata(self) -> str:
         """Return the rosbag2 ``BagMetadata`` of the file as YAML (``ros2 bag info`` shows it)."""
         counts = list(self._times.values())
         start = min((c[1] for c in counts), default=0)
@@ -440,13 +471,13 @@ class McapLogger:
             'custom_data': {}, 'ros_distro': ROS_DISTRO}}
         return yaml.safe_dump(meta, sort_keys=False)
 
-    def __enter__(self):
+    def __enter__(self) -> 'McapLogger':
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> Literal[False]:
         self.close()
         return False
 
 
-def _now_ns():
+def _now_ns() -> int:
     return int(datetime.datetime.now(datetime.timezone.utc).timestamp() * 1e9)

@@ -18,6 +18,8 @@ import io
 import os
 import struct
 from dataclasses import dataclass, field
+from collections.abc import Iterator
+from typing import Any
 
 from mcap.data_stream import ReadDataStream
 from mcap.opcode import Opcode
@@ -48,11 +50,11 @@ class RecoveryReport:
     notes: list = field(default_factory=list)
 
     @property
-    def lost_anything(self):
+    def lost_anything(self) -> bool:
         """True if a chunk, a message or trailing bytes were dropped."""
         return bool(self.dropped_chunks or self.dropped_messages or self.dropped_bytes)
 
-    def summary(self):
+    def summary(self) -> str:
         """One line for stderr: what was recovered and whether anything was dropped."""
         kept = (f'recovered {self.messages} messages on {self.channels} channels '
                 f'({self.chunks} chunks, {self.attachments} attachments, '
@@ -71,7 +73,7 @@ class RecoveryReport:
         return f'{kept}; dropped: ' + ', '.join(lost)
 
 
-def _records(data, start, report):
+def _records(data: Any, start: int, report: RecoveryReport) -> Iterator[tuple[int, bytes]]:
     """Yield (opcode, body) of every complete top-level record from ``start``."""
     pos, end = start, len(data)
     while pos < end:
@@ -93,24 +95,24 @@ def _records(data, start, report):
             return
 
 
-def _parse(cls, body, *extra):
+def _parse(cls: Any, body: bytes, *extra: Any) -> Any:
     return cls.read(ReadDataStream(io.BytesIO(body)), *extra)
 
 
 class _Rewriter:
     """Map the input's schema and channel ids to the output writer's."""
 
-    def __init__(self, writer, report):
+    def __init__(self, writer: Writer, report: RecoveryReport) -> None:
         self.w = writer
         self.report = report
-        self.schemas = {}       # input schema id -> output id
-        self.channels = {}      # input channel id -> output id
-        self.pending = {}       # input schema id -> Schema, registered when first used
+        self.schemas: dict[int, int] = {}       # input schema id -> output id
+        self.channels: dict[int, int] = {}      # input channel id -> output id
+        self.pending: dict[int, Schema] = {}    # input schema id -> Schema, registered when used
 
-    def schema(self, rec):
+    def schema(self, rec: Any) -> None:
         self.pending.setdefault(rec.id, rec)
 
-    def channel(self, rec):
+    def channel(self, rec: Any) -> None:
         if rec.id in self.channels:
             return
         sid = 0
@@ -128,7 +130,7 @@ class _Rewriter:
                                                         dict(rec.metadata))
         self.report.channels += 1
 
-    def message(self, rec):
+    def message(self, rec: Any) -> None:
         cid = self.channels.get(rec.channel_id)
         if cid is None:
             self.report.dropped_messages += 1
@@ -136,7 +138,7 @@ class _Rewriter:
         self.w.add_message(cid, rec.log_time, rec.data, rec.publish_time, rec.sequence)
         self.report.messages += 1
 
-    def inner(self, rec):
+    def inner(self, rec: Any) -> None:
         if isinstance(rec, Schema):
             self.schema(rec)
         elif isinstance(rec, Channel):
@@ -145,7 +147,8 @@ class _Rewriter:
             self.message(rec)
 
 
-def recover(in_path, out_path, chunk_size=64 * 1024):
+def recover(in_path: str | os.PathLike[str], out_path: str | os.PathLike[str], *,
+            chunk_size: int = 64 * 1024) -> RecoveryReport:
     """Rewrite the complete records of ``in_path`` into a valid, indexed ``out_path``.
 
     Returns a ``RecoveryReport``. Raises ``InputError`` if ``in_path`` is missing or is not an

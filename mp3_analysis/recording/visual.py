@@ -18,11 +18,20 @@ messages only (CDR, standard types Foxglove draws):
   bridge serves live, so one layout (``config/foxglove/mp3.json``) shows both.
 """
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.integrators import Layout
 from mp3_sim.urdf import vehicle_urdf
 from mp3_sim.visual import body_shapes, body_transforms, fixed_bodies
+from mp3_sim.visual import Shape, Transform
+
+if TYPE_CHECKING:
+    from mp3_analysis.recording.mcap_log import McapLogger
+    from mp3_sim.model import Model
 
 # rosbag2's QoS text for a latched (transient local, keep last 1) publisher
 LATCHED_QOS_YAML = (
@@ -46,17 +55,17 @@ COLORS = {'box': {'r': 0.55, 'g': 0.6, 'b': 0.7, 'a': 0.85},
           'cylinder': {'r': 0.12, 'g': 0.12, 'b': 0.12, 'a': 1.0}}
 
 
-def stamp(ns):
+def stamp(ns: int) -> dict[str, int]:
     """``builtin_interfaces/Time`` fields of a time in ns."""
     sec, nanosec = divmod(int(ns), 1_000_000_000)
     return {'sec': sec, 'nanosec': nanosec}
 
 
-def _vector(v, keys='xyz'):
+def _vector(v: Sequence[float] | NDArray[np.float64], keys: str = 'xyz') -> dict[str, float]:
     return {k: float(x) for k, x in zip(keys, v)}
 
 
-def transform_fields(tf, ns):
+def transform_fields(tf: Transform, ns: int) -> dict[str, Any]:
     """geometry_msgs/TransformStamped fields of a :class:`mp3_sim.visual.Transform`."""
     return {'header': {'stamp': stamp(ns), 'frame_id': tf.parent},
             'child_frame_id': tf.child,
@@ -64,7 +73,7 @@ def transform_fields(tf, ns):
                           'rotation': _vector(tf.rotation, 'xyzw')}}
 
 
-def marker_fields(shapes, ns):
+def marker_fields(shapes: Sequence[Shape], ns: int) -> dict[str, Any]:
     """visualization_msgs/MarkerArray fields: a frame-locked marker per shape."""
     markers = []
     for i, shape in enumerate(shapes):
@@ -80,18 +89,18 @@ def marker_fields(shapes, ns):
 class VisualRecorder:
     """Write the 3D channels of one model's run (see the module docstring)."""
 
-    def __init__(self, log, model, scene_period=1.0):
+    def __init__(self, log: 'McapLogger', model: 'Model', *, scene_period: float = 1.0) -> None:
         """Bind to ``log`` (an open McapLogger) and ``model``; ``scene_period`` in s."""
         self.log, self.model = log, model
         self.names = Layout(model).names()
         self.shapes = body_shapes(model)
         self.fixed = set(fixed_bodies(model))
         self.scene_period_ns = int(scene_period * 1e9)
-        self._next_scene = None
+        self._next_scene: int | None = None
         self.log.ros_channel('/robot_description', 'std_msgs/msg/String', LATCHED_QOS_YAML)
         self.log.ros_channel('/tf_static', TF_TYPE, LATCHED_QOS_YAML)
 
-    def write(self, state, log_time_ns):
+    def write(self, state: ArrayLike, log_time_ns: int) -> bool:
         """Write ``/tf`` (and the once-only and periodic channels) at an augmented ``state``."""
         if not np.all(np.isfinite(state)):
             return False
@@ -110,7 +119,7 @@ class VisualRecorder:
             self.log.write_ros_fields('/mp3/scene', MARKERS_TYPE,
                                       marker_fields(self.shapes, log_time_ns), log_time_ns)
             self._next_scene = log_time_ns + self.scene_period_ns
-        named = dict(zip(self.names, (float(v) for v in state)))
+        named = dict(zip(self.names, (float(v) for v in np.ravel(state))))
         for topic, value in PLOTS.items():
             self.log.write_ros_fields(topic, 'std_msgs/msg/Float64', {'data': value(named)},
                                       log_time_ns)
