@@ -20,14 +20,18 @@ so it compares with a steady state's. The lag grows with ``acceleration``: halve
 """
 
 import math
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_driver.controller import VirtualDriver
 from mp3_sim.errors import InputError
 from mp3_sim.simulate import initial_state
 from mp3_sim.stepper import Stepper
 from mp3_sim.trim import sweep as trim_sweep
+from mp3_sim.model import Model
 
 ROW_KEYS = ('roll_rad', 'steer_rad', 'steering_torque_nm', 'drive_force_n', 'pitch_rad',
             'yaw_rate_rps', 'residual')
@@ -39,21 +43,24 @@ class QuasiSteadyResult(list):
     ``status``: 'completed' | 'capsized' | 'diverged' | 'not_settled'; ``reason``: text.
     """
 
-    def __init__(self, rows, status='completed', reason=''):
+    def __init__(self, rows: list[dict[str, float]], status: str = 'completed',
+                 reason: str = '') -> None:
         """Store the rows and the status."""
         super().__init__(rows)
         self.status = status
         self.reason = reason
 
 
-def _pitch(model, x, z, u):
+def _pitch(model: Model, x: NDArray[np.float64], z: NDArray[np.float64],
+           u: NDArray[np.float64]) -> float:
     if 'theta3' in model.state_names:
         return float(x[model.index('theta3')])
     out = model.outputs(x, z if model.nz else None, u)
     return float(out['q_full'][model.defn.coords_full.index('theta3')])
 
 
-def _row(model, speed, x, z, u, ramp_force=0.0):
+def _row(model: Model, speed: float, x: NDArray[np.float64], z: NDArray[np.float64],
+         u: NDArray[np.float64], ramp_force: float = 0.0) -> dict[str, float]:
     zz = z if model.nz else None
     f = model.f(x, zz, u)
     row = {'speed_mps': float(speed),
@@ -66,7 +73,7 @@ def _row(model, speed, x, z, u, ramp_force=0.0):
     return row
 
 
-def _sample_speeds(v_start, v_end, speeds):
+def _sample_speeds(v_start: float, v_end: float, speeds: Sequence[float] | None) -> list[float]:
     """Sorted sample speeds (m/s): ``speeds``, or every 0.5 m/s from v_start to v_end."""
     if speeds is None:
         n = int(math.floor((v_end - v_start) / 0.5 + 1e-9))
@@ -76,7 +83,7 @@ def _sample_speeds(v_start, v_end, speeds):
     return sorted(float(s) for s in speeds)
 
 
-def _on_path(pose, radius):
+def _on_path(pose: Sequence[float], radius: float) -> bool:
     """Return True when the rear contact is within 1 % of the circle (0.2 m of a line)."""
     if math.isinf(radius):
         return abs(pose[1]) < 0.2
@@ -86,39 +93,46 @@ def _on_path(pose, radius):
 class _Sampler:
     """Rows at the instants the measured speed crosses each sample speed (linear in between)."""
 
-    def __init__(self, model, speeds, progress):
+    def __init__(self, model: Model, speeds: list[float],
+                 progress: Callable[[dict[str, float]], object] | None) -> None:
         self.model, self.speeds, self.progress = model, speeds, progress
-        self.rows, self.next, self.previous = [], 0, None
+        self.rows: list[dict[str, float]] = []
+        self.next = 0
+        #: (speed, x, z, u) of the previous call: the rows interpolate between two calls
+        self.previous: tuple[float, NDArray[np.float64], NDArray[np.float64],
+                             NDArray[np.float64]] | None = None
 
     @property
-    def done(self):
+    def done(self) -> bool:
         """True once every sample speed has its row."""
         return self.next >= len(self.speeds)
 
-    def take(self, speed, x, z, u, ramp_force):
+    def take(self, speed: float, x: NDArray[np.float64], z: NDArray[np.float64],
+             u: ArrayLike, ramp_force: float) -> None:
         """Add the rows of every sample speed passed by ``speed`` (m/s) since the last call.
 
         ``ramp_force`` (N): the ramp's inertial part m a, subtracted from the drive force
         (what a steady state needs); the wheels' spin inertia (a few % of it) is left in.
         """
-        u = np.asarray(u, float)
+        u_now = np.asarray(u, float)
         while not self.done and (speed >= self.speeds[self.next] or
                                  (self.next == 0 and speed > self.speeds[0] - 0.02)):
             target = self.speeds[self.next]
             prev = self.previous
             if prev is not None and speed > target and prev[0] < target:
                 w = (target - prev[0]) / (speed - prev[0])
-                xs, zs, us = (a + w * (b - a) for a, b in zip(prev[1:], (x, z, u)))
+                xs, zs, us = (a + w * (b - a) for a, b in zip(prev[1:], (x, z, u_now)))
             else:
-                xs, zs, us = x, z, u
+                xs, zs, us = x, z, u_now
             self.rows.append(_row(self.model, target, xs, zs, us, ramp_force))
             if self.progress:
                 self.progress(self.rows[-1])
             self.next += 1
-        self.previous = (speed, x.copy(), z.copy(), u)
+        self.previous = (speed, x.copy(), z.copy(), u_now)
 
 
-def _check_sweep_arguments(v_start, v_end, acceleration, dt, hold):
+def _check_sweep_arguments(v_start: float, v_end: float, acceleration: float, dt: float,
+                           hold: float) -> None:
     for name, val in (('v_start', v_start), ('v_end', v_end), ('acceleration', acceleration),
                       ('dt', dt), ('hold', hold)):
         if not (math.isfinite(val) and val > 0):
@@ -127,10 +141,14 @@ def _check_sweep_arguments(v_start, v_end, acceleration, dt, hold):
         raise InputError(f'v_end {v_end} m/s < v_start {v_start} m/s: the ramp goes up')
 
 
-def quasi_steady_sweep(model, radius, v_start, v_end, acceleration=0.2, dt=1e-3,
-                       speeds=None, hold=5e-3, settle_max=30.0, settle_time=3.0,
-                       compiled=False, max_roll=1.2, max_steer=1.2, driver=None,
-                       progress=None):
+def quasi_steady_sweep(model: Model, radius: float, v_start: float, v_end: float, *,
+                       acceleration: float = 0.2, dt: float = 1e-3,
+                       speeds: Sequence[float] | None = None, hold: float = 5e-3,
+                       settle_max: float = 30.0, settle_time: float = 3.0,
+                       compiled: bool = False, max_roll: float = 1.2, max_steer: float = 1.2,
+                       driver: VirtualDriver | None = None,
+                       progress: Callable[[dict[str, float]], object] | None = None
+                       ) -> 'QuasiSteadyResult':
     """Steady states from v_start to v_end (m/s) on ``radius`` (m) by the virtual driver.
 
     ``speeds``: sample speeds (m/s, default every 0.5 m/s from v_start to v_end);
@@ -181,7 +199,9 @@ def quasi_steady_sweep(model, radius, v_start, v_end, acceleration=0.2, dt=1e-3,
                                      f'speed stuck at {speed:.2f} m/s')
 
 
-def compare_with_trim(model, radius, speeds, acceleration=0.2, dt=1e-3, **kwargs):
+def compare_with_trim(model: Model, radius: float, speeds: Sequence[float], *,
+                      acceleration: float = 0.2, dt: float = 1e-3,
+                      **kwargs: Any) -> list[dict[str, float]]:
     """Driver method against the direct trim solver at ``speeds`` (m/s) on ``radius`` (m).
 
     Returns one dict per speed: ``speed_mps`` and, for each of roll, steer, steering torque,

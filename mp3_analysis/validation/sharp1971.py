@@ -20,14 +20,18 @@ DIR``. Reference numbers: ``config/reference/sharp1971.yaml``.
 import csv
 import math
 import os
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import yaml
 from scipy.optimize import brentq
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.model import Model
 from mp3_sim.trim import straight, sweep as trim_sweep
 from mp3_sim.vehicle_params import config_dir, load_vehicle
+from mp3_sim.trim import TrimResult
 
 FT = 0.3048
 MODES = ('capsize', 'weave', 'wobble')
@@ -36,8 +40,25 @@ LATERAL_STATES = ('v', 'r', 'phi', 'phi_dot', 'delta', 'delta_dot', 'rear.slip_y
 REAL_TOL = 1e-9
 
 
-def load_reference(path=None):
-    """Return ``{'speeds': (8,) m/s, mode: (8,) complex}`` from the Sharp 1971 tables."""
+#: the published table: ``'speeds'`` (m/s) and one complex array per mode, all of shape (8,)
+Reference = dict[str, NDArray[Any]]
+#: speeds (m/s), a list or a 1-D array
+Speeds = Sequence[float] | NDArray[np.float64]
+
+
+def load_reference(path: str | None = None) -> Reference:
+    """Return ``{'speeds': (8,) m/s, mode: (8,) complex}`` from the Sharp 1971 tables.
+
+    Examples
+    --------
+    Sharp's first row (10 ft/s): capsize -3.56 1/s, weave 2.01 +- 1.63j 1/s (unstable):
+
+    >>> ref = load_reference()
+    >>> sorted(ref), float(ref['speeds'][0])
+    (['capsize', 'speeds', 'weave', 'wobble'], 3.048)
+    >>> complex(ref['capsize'][0]), complex(ref['weave'][0])
+    ((-3.56+0j), (2.01+1.63j))
+    """
     path = path or os.path.join(config_dir(), 'reference', 'sharp1971.yaml')
     with open(path, encoding='utf-8') as fh:
         doc = yaml.safe_load(fh)
@@ -46,12 +67,12 @@ def load_reference(path=None):
             'weave': rows[:, 2] + 1j * rows[:, 3], 'wobble': rows[:, 4] + 1j * rows[:, 5]}
 
 
-def sharp_model():
+def sharp_model() -> Model:
     """Return the simplified model of ``sharp_1971`` (CasADi virtual machine)."""
     return Model(load_vehicle('sharp_1971'), 'simplified', compiled=False)
 
 
-def lateral_eigenvalues(model, trim):
+def lateral_eigenvalues(model: Model, trim: TrimResult) -> tuple[NDArray[np.complex128], float]:
     """Return ``(eigenvalues, coupling)`` of the out-of-plane block at a straight-running trim.
 
     ``coupling`` is the largest in-plane/out-of-plane entry of A relative to max|A|: zero by
@@ -64,7 +85,7 @@ def lateral_eigenvalues(model, trim):
     return np.linalg.eigvals(a[np.ix_(lat, lat)]), float(coupling / np.abs(a).max())
 
 
-def candidates(eigs, mode):
+def candidates(eigs: ArrayLike, mode: str) -> NDArray[np.complex128]:
     """Eigenvalues of the kind of ``mode``: real for capsize, complex (im > 0) otherwise."""
     eigs = np.asarray(eigs)
     if mode == 'capsize':
@@ -72,8 +93,22 @@ def candidates(eigs, mode):
     return eigs[eigs.imag > REAL_TOL]
 
 
-def match(eigs, target, mode):
-    """Return ``(nearest, margin)``: our eigenvalue of the right kind nearest to ``target``."""
+def match(eigs: ArrayLike, target: complex, mode: str) -> tuple[complex, float]:
+    """Return ``(nearest, margin)``: our eigenvalue of the right kind nearest to ``target``.
+
+    ``margin`` is the distance to the second nearest candidate over that to the nearest.
+
+    Examples
+    --------
+    A weave is matched among the oscillatory roots only (im > 0), never a real one:
+
+    >>> eigs = [-1.0, -2.0 + 3.0j, -2.0 - 3.0j, -9.0 + 40.0j]
+    >>> nearest, margin = match(eigs, -2.5 + 3.2j, 'weave')
+    >>> nearest, round(margin, 1)
+    ((-2+3j), 69.4)
+    >>> match(eigs, -0.5, 'capsize')
+    ((-1+0j), inf)
+    """
     c = candidates(eigs, mode)
     d = np.abs(c - target)
     order = np.argsort(d)
@@ -81,7 +116,7 @@ def match(eigs, target, mode):
     return complex(c[order[0]]), float(margin)
 
 
-def compare(model=None, ref=None):
+def compare(model: Model | None = None, ref: Reference | None = None) -> list[dict[str, Any]]:
     """Match every published eigenvalue; return a list of row dicts (one per speed and mode)."""
     model = model or sharp_model()
     ref = ref or load_reference()
@@ -100,7 +135,7 @@ def compare(model=None, ref=None):
     return rows
 
 
-def matched_real_part(model, ref, mode, v):
+def matched_real_part(model: Model, ref: Reference, mode: str, v: float) -> float:
     """Real part at speed ``v`` of our root matched to the published one interpolated at v."""
     target = np.interp(v, ref['speeds'], ref[mode].real) \
         + 1j * np.interp(v, ref['speeds'], ref[mode].imag)
@@ -108,7 +143,8 @@ def matched_real_part(model, ref, mode, v):
     return match(eigs, target, mode)[0].real
 
 
-def critical_speeds(model=None, ref=None):
+def critical_speeds(model: Model | None = None,
+                    ref: Reference | None = None) -> list[tuple[str, float, str]]:
     """Speeds where the matched capsize, weave, wobble roots cross re = 0: [(mode, v, dir)].
 
     A sign change of the published real part between two table speeds brackets the root of
@@ -129,7 +165,9 @@ def critical_speeds(model=None, ref=None):
     return out
 
 
-def branches(model, ref, speeds):
+def branches(model: Model, ref: Reference, speeds: Speeds
+             ) -> tuple[NDArray[np.float64], dict[str, NDArray[np.complex128]],
+                        list[NDArray[np.complex128]]]:
     """Our capsize, weave, wobble branches over ``speeds``: continuation from 10 ft/s.
 
     Returns ``(speeds, {mode: complex array}, all_eigs)``; each branch starts at the root
@@ -140,7 +178,7 @@ def branches(model, ref, speeds):
     out = {}
     for mode in MODES:
         start = np.argmin(np.abs(np.asarray(speeds) - ref['speeds'][0]))
-        series = [None] * len(speeds)
+        series: list[Any] = [None] * len(speeds)   # every entry is set below
         series[start] = match(eigs[start], ref[mode][0], mode)[0]
         for rng in (range(start + 1, len(speeds)), range(start - 1, -1, -1)):
             prev = series[start]
@@ -150,7 +188,8 @@ def branches(model, ref, speeds):
     return np.asarray(speeds), out, eigs
 
 
-def _figures(out_dir, speeds, series, eigs, ref):
+def _figures(out_dir: str, speeds: Speeds, series: Mapping[str, NDArray[np.complex128]],
+             eigs: Sequence[NDArray[np.complex128]], ref: Reference) -> list[str]:
     import matplotlib.pyplot as plt
     colours = {'capsize': 'tab:green', 'weave': 'tab:blue', 'wobble': 'tab:red'}
     files = []
@@ -185,7 +224,7 @@ def _figures(out_dir, speeds, series, eigs, ref):
     return files
 
 
-def _save(fig, out_dir, stem):
+def _save(fig: Any, out_dir: str, stem: str) -> str:
     import matplotlib.pyplot as plt
     path = os.path.join(out_dir, f'{stem}.png')
     fig.savefig(path, dpi=110, bbox_inches='tight')
@@ -193,7 +232,8 @@ def _save(fig, out_dir, stem):
     return os.path.basename(path)
 
 
-def markdown(rows, crit, figures):
+def markdown(rows: Sequence[Mapping[str, Any]], crit: Sequence[tuple[str, float, str]],
+             figures: Sequence[str]) -> str:
     """Return the Markdown section: table of differences, worst per mode, critical speeds."""
     lines = ['## Validation: Sharp (1971) standard machine', '',
              'Simplified two-wheeler with linear relaxed tyres (`sharp_1971`) against Sharp, '
@@ -217,11 +257,12 @@ def markdown(rows, crit, figures):
     return '\n'.join(lines) + '\n'
 
 
-def _fmt(z):
+def _fmt(z: complex) -> str:
     return f'{z.real:+.3f}' if abs(z.imag) < REAL_TOL else f'{z.real:+.3f} {z.imag:+.3f}j'
 
 
-def _write_csv(out_dir, rows, speeds, series, ref):
+def _write_csv(out_dir: str, rows: Sequence[Mapping[str, Any]], speeds: Speeds,
+               series: Mapping[str, NDArray[np.complex128]], ref: Reference) -> None:
     """CSV files behind the table (matched pairs) and the figures (our branches)."""
     with open(os.path.join(out_dir, 'sharp1971_table.csv'), 'w', newline='') as fh:
         w = csv.writer(fh)
@@ -234,7 +275,8 @@ def _write_csv(out_dir, rows, speeds, series, ref):
     _write_figure_csvs(out_dir, speeds, series, ref)
 
 
-def _write_figure_csvs(out_dir, speeds, series, ref):
+def _write_figure_csvs(out_dir: str, speeds: Speeds,
+                       series: Mapping[str, NDArray[np.complex128]], ref: Reference) -> None:
     """One CSV behind each figure: our branches and the published points, long format."""
     columns = {'sharp1971_re': ('re_per_s', lambda z: z.real),
                'sharp1971_freq': ('freq_hz', lambda z: z.imag / (2 * math.pi)),
@@ -250,7 +292,7 @@ def _write_figure_csvs(out_dir, speeds, series, ref):
                         fh.write(f'{source},{v!r},{mode},{value(z)}\n')
 
 
-def write_page(out_dir, speeds=None):
+def write_page(out_dir: str, speeds: Speeds | None = None) -> str:
     """Compute, write figures, CSV and ``sharp1971.md`` into ``out_dir``; return the Markdown."""
     import matplotlib
     matplotlib.use('Agg')
@@ -267,7 +309,7 @@ def write_page(out_dir, speeds=None):
     return text
 
 
-def study_page(st):
+def study_page(st: Any) -> tuple[str, str]:
     """Report page of the study: the tyred two-wheeler proven on Sharp (1971) Tables 1-3.
 
     Writes its figures and CSV files beside the study's (``st.out``); returns
