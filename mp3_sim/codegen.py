@@ -62,7 +62,7 @@ def structure_key(functions: Iterable[Any], flags: Sequence[str] = DEFAULT_FLAGS
     between machines never hands one machine another's instructions.
     """
     h = hashlib.sha256()
-    h.update(str(ca.__version__).encode())   # casadi's stubs omit __version__
+    h.update(ca.__version__.encode())  # type: ignore[attr-defined]  # casadi.pyi omits it
     h.update(' '.join(flags).encode())
     if any('native' in f for f in flags):
         h.update(_cpu_signature().encode())
