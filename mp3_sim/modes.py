@@ -28,9 +28,16 @@ times their half-length; angles of whole bodies as they are).
 """
 
 import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+    from mp3_sim.vehicle_params import Vehicle
+from numpy.typing import ArrayLike, NDArray
 
 GROUPS = {
     'roll': ('phi', 'phi_dot'),
@@ -79,7 +86,7 @@ class ModeBasis:
     ``content(lam, vec)`` gives the (ngroups, nroots) shares, columns summing to 1.
     """
 
-    def __init__(self, model):
+    def __init__(self, model: 'Model') -> None:
         """Precompute the row scaling and the linear map from states to content rows."""
         names = model.state_names
         wb = float(model.vehicle.get('wheelbase'))
@@ -93,26 +100,27 @@ class ModeBasis:
         # cannot slip sideways (the Whipple bicycle's) have none (Sharp 1971; Pacejka 2006)
         self.wobble_possible = model.architecture != 'whipple'
 
-    def displacement(self, lam, vec):
+    def displacement(self, lam: ArrayLike, vec: ArrayLike) -> NDArray[np.complex128]:
         """(n, m) eigenvectors in displacement amplitudes (rates / lambda, angles for x, y)."""
         lam = np.asarray(lam, complex)
         div = np.where(np.abs(lam) > 1e-3, lam, 1e-3)
         rows = np.where(self.rate[:, None], 1.0 / div[None, :], 1.0)
-        return vec * rows * self.scale[:, None]
+        out: NDArray[np.complex128] = np.asarray(vec) * rows * self.scale[:, None]
+        return out
 
-    def content(self, lam, vec):
+    def content(self, lam: ArrayLike, vec: ArrayLike) -> NDArray[np.float64]:
         """(ngroups, m) shares of each state group in each eigenvector (columns sum to 1)."""
         amp = self.indicator @ (np.abs(self.mix @ self.displacement(lam, vec)) ** 2)
         tot = amp.sum(axis=0)
         return amp / np.where(tot > 0, tot, 1.0)
 
-    def share(self, shares, *groups):
+    def share(self, shares: NDArray[np.float64], *groups: str) -> NDArray[np.float64]:
         """Sum of the shares of ``groups`` (rows of ``shares``; absent groups count 0)."""
         rows = [self.group_index[g] for g in groups if g in self.group_index]
         return shares[rows].sum(axis=0) if rows else np.zeros(shares.shape[1])
 
 
-def _lengths(model):
+def _lengths(model: 'Model') -> dict[str, float]:
     """Length (m) that turns each coordinate into a displacement; angles default to wheelbase.
 
     Content compares coordinates as displacements over the wheelbase (an angle of the whole
@@ -134,7 +142,8 @@ def _lengths(model):
     return out
 
 
-def _content_map(model, names):
+def _content_map(model: 'Model', names: Sequence[str]
+                 ) -> tuple[list[str], NDArray[np.float64], NDArray[np.float64]]:
     """Return (groups, M, G): the content of group g is (G @ |M @ amplitudes|^2)[g].
 
     When the vehicle leans on level ground the four-link follows beta = -k phi, so tilt is
@@ -143,7 +152,7 @@ def _content_map(model, names):
     idx = {n: i for i, n in enumerate(names)}
     rows, groups = [], []
 
-    def add(group, coeffs):
+    def add(group: str, coeffs: Sequence[tuple[str, float]]) -> None:
         row = np.zeros(len(names))
         for n, c in coeffs:
             row[idx[n]] += c
@@ -170,7 +179,7 @@ def _content_map(model, names):
     return order, np.array(rows), indicator
 
 
-def _lean_ratio(vehicle):
+def _lean_ratio(vehicle: 'Vehicle') -> float:
     """-d(beta)/d(phi) at upright for both front wheels on the ground (small angles).
 
     k = (1 + tube_offset / b) / cos(caster), b the arm half-length track/2 - tube_offset.
@@ -181,14 +190,14 @@ def _lean_ratio(vehicle):
     return (1 + toff / half) / math.cos(float(vehicle.get('steering.caster')))
 
 
-def content(model, lam, vec):
+def content(model: 'Model', lam: ArrayLike, vec: ArrayLike) -> dict[str, float]:
     """Share (sum 1) of each state group in one eigenvector's displacement amplitudes."""
     mb = ModeBasis(model)
     shares = mb.content(np.array([lam]), np.asarray(vec)[:, None])[:, 0]
     return {g: float(s) for g, s in zip(mb.groups, shares)}
 
 
-def other_name(mb, lam, shares):
+def other_name(mb: ModeBasis, lam: complex, shares: NDArray[np.float64]) -> str:
     """Descriptive name of a root that is none of capsize, weave, wobble (its main content)."""
     if abs(lam) > CONSTRAINT_LIMIT:
         return 'constraint'
@@ -198,18 +207,23 @@ def other_name(mb, lam, shares):
     return OTHER_NAMES.get(g, g)
 
 
-def eigen(a):
+def eigen(a: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
     """All eigenvalues and eigenvectors of A, sorted by |lambda| (conjugates kept)."""
     lam, vec = np.linalg.eig(a)
     order = np.lexsort((-lam.imag, np.abs(lam)))
     return lam[order], vec[:, order]
 
 
-def conjugates(lam):
+def conjugates(lam: NDArray[np.complex128]) -> NDArray[np.intp]:
     """Index of each root's complex conjugate (-1 for a real root).
 
     LAPACK returns the conjugates of a real matrix exactly; each upper root is paired with the
     nearest conjugate of the lower roots (Hungarian, robust to any ordering).
+
+    Examples
+    --------
+    >>> conjugates(np.array([-1.0 + 2.0j, -3.0, -1.0 - 2.0j])).tolist()
+    [2, -1, 0]
     """
     out = np.full(lam.size, -1)
     up, low = np.flatnonzero(lam.imag > 0), np.flatnonzero(lam.imag < 0)
@@ -234,7 +248,7 @@ class Candidates:
     (O < 0.5) or of the stiff constraints score 0.
     """
 
-    def __init__(self, mb, lam, vec):
+    def __init__(self, mb: ModeBasis, lam: ArrayLike, vec: ArrayLike) -> None:
         """Score every root (lam (n,) complex, vec (n, n) its eigenvectors as columns)."""
         self.lam = np.asarray(lam, complex)
         self.partner = conjugates(self.lam)
@@ -259,14 +273,14 @@ class Candidates:
         self.leans = lean > steer
         self.m = m
 
-    def split_weaves(self):
+    def split_weaves(self) -> list[tuple[float, tuple[int, ...]]]:
         """[(score, (i, j))]: pairs of real roots that may be a split weave, i the larger.
 
         Two unstable real out-of-plane roots (the walking-speed weave before it is born), or
         two real lean-dominated ones (an overdamped weave, where it turns real in between).
         """
         idx = np.flatnonzero(self.real)
-        out = []
+        out: list[tuple[float, tuple[int, ...]]] = []
         for a in range(idx.size):
             for b in range(a + 1, idx.size):
                 i, j = sorted((idx[a], idx[b]), key=lambda r: -self.lam[r].real)
@@ -279,9 +293,9 @@ class Candidates:
                 out.append((float(ls * 0.3 * close / (1 + (mean / BAND) ** 2)), (int(i), int(j))))
         return out
 
-    def options(self):
+    def options(self) -> dict[str, list[tuple[float, tuple[int, ...]]]]:
         """Per main mode, [(score, roots)] of its best candidates (roots a tuple of indices)."""
-        def best(scores):
+        def best(scores: NDArray[np.float64]) -> list[tuple[float, tuple[int, ...]]]:
             pick = np.flatnonzero(scores >= MIN_SCORE)
             pick = pick[np.argsort(-scores[pick], kind='stable')][:CANDIDATES]
             return [(float(scores[i]), (int(i),)) for i in pick]
@@ -290,7 +304,7 @@ class Candidates:
         return {'capsize': best(self.capsize), 'weave': weave, 'wobble': best(self.wobble)}
 
 
-def assign_main(cand):
+def assign_main(cand: Candidates) -> dict[str, tuple[int, ...]]:
     """{mode: roots} maximizing the summed score over disjoint roots (a mode may be absent).
 
     The weave's frequency stays below the wobble's. Candidates are few (CANDIDATES per mode),
@@ -298,7 +312,8 @@ def assign_main(cand):
     """
     opts = cand.options()
     lists = [opts[k] + [(0.0, ())] for k in MAIN]
-    best, choice = -1.0, None
+    best = -1.0
+    choice: tuple[tuple[int, ...], ...] = ((), (), ())   # the empty choice scores 0 > -1
     for c in lists[0]:
         for w in lists[1]:
             if set(c[1]) & set(w[1]):
@@ -314,7 +329,7 @@ def assign_main(cand):
     return {k: roots for k, roots in zip(MAIN, choice) if roots}
 
 
-def classify(mb, lam, vec):
+def classify(mb: ModeBasis, lam: ArrayLike, vec: ArrayLike) -> list[str]:
     """Mode name of every root of one operating point (a list of n str; conjugates alike).
 
     ``mb`` is the model's :class:`ModeBasis`; ``lam`` (n,) and ``vec`` (n, n) the
@@ -324,7 +339,7 @@ def classify(mb, lam, vec):
     (:func:`other_name`).
     """
     cand = Candidates(mb, lam, vec)
-    names = [None] * cand.lam.size
+    names: list[Any] = [None] * cand.lam.size    # every entry is set below
     for mode, roots in assign_main(cand).items():
         for k, r in enumerate(roots):
             names[r] = mode if k == 0 else f'{mode}_pair'
@@ -337,7 +352,8 @@ def classify(mb, lam, vec):
     return names
 
 
-def name_roots(model, lam, vec, basis=None):
+def name_roots(model: 'Model', lam: ArrayLike, vec: ArrayLike,
+               basis: ModeBasis | None = None) -> list[str]:
     """Mode names of the roots ``lam`` (n,) with eigenvectors ``vec`` (n, n) of ``model``.
 
     A pure function of the operating point's eigen-decomposition (see the module doc).
@@ -345,7 +361,25 @@ def name_roots(model, lam, vec, basis=None):
     return classify(basis or ModeBasis(model), lam, vec)
 
 
-def analyse(model, a):
-    """[(lambda, name, vector)] of all roots of one state matrix ``a`` (n, n)."""
+def analyse(model: 'Model',
+            a: NDArray[np.float64]) -> list[tuple[complex, str, NDArray[np.complex128]]]:
+    """[(lambda, name, vector)] of all roots of one state matrix ``a`` (n, n).
+
+    Examples
+    --------
+    The benchmark bicycle at 5 m/s; Meijaard et al. (2007), Table 2, give weave
+    -0.775341882 +- 4.46486771j, capsize -0.322866429, castering -14.0783714 (1/s):
+
+    >>> from mp3_sim.model import Model
+    >>> from mp3_sim.trim import straight
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> bike = Model(load_vehicle('benchmark_bicycle'), 'simplified', compiled=False)
+    >>> trim = straight(bike, 5.0)
+    >>> roots = analyse(bike, bike.linearize(trim.x, trim.z, trim.u)[0])
+    >>> [(name, complex(round(lam.real, 5), round(lam.imag, 5))) for lam, name, _vec in roots
+    ...  if name in ('capsize', 'weave', 'castering')]
+    [('capsize', (-0.32286+0j)), ('weave', (-0.77534+4.46487j)),
+     ('weave', (-0.77534-4.46487j)), ('castering', (-14.0784+0j))]
+    """
     lam, vec = eigen(a)
     return list(zip(lam, name_roots(model, lam, vec), vec.T))

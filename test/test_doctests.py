@@ -16,7 +16,7 @@ from conftest import REPO
 
 PACKAGES = ('mp3_sim', 'mp3_driver', 'mp3_analysis')
 #: docstrings with examples when this test was written; fewer means examples were lost
-MIN_EXAMPLES = 17
+MIN_EXAMPLES = 20
 
 
 def test_docstring_examples_pass(tmp_path):

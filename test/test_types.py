@@ -16,13 +16,13 @@ from conftest import REPO
 TYPED_MODULES = (
     'mp3_sim/errors.py', 'mp3_sim/dotted.py', 'mp3_sim/buffered.py', 'mp3_sim/codegen.py',
     'mp3_sim/spring.py', 'mp3_sim/symbolic.py', 'mp3_sim/multibody.py', 'mp3_sim/visual.py',
-    'mp3_sim/urdf.py', 'mp3_sim/steering_torque.py', 'mp3_sim/tyre',
+    'mp3_sim/urdf.py', 'mp3_sim/steering_torque.py', 'mp3_sim/modes.py', 'mp3_sim/tyre',
     'mp3_sim/vehicle_params/__init__.py', 'mp3_sim/vehicle_params/collapse.py',
     'mp3_sim/vehicle_params/meijaard.py', 'mp3_sim/vehicle_params/schema.py',
     'mp3_sim/vehicle_params/vehicle.py',
     'mp3_driver/controller.py', 'mp3_driver/manoeuvre.py', 'mp3_driver/replay.py',
     'mp3_driver/rider_input.py',
-    'mp3_analysis/recording', 'mp3_analysis/validation',
+    'mp3_analysis/modes', 'mp3_analysis/recording', 'mp3_analysis/validation',
     'mp3_analysis/driver_method.py',
 )
 

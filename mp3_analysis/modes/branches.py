@@ -29,14 +29,25 @@ Vectors should be given in comparable units (``normalise``): for a mechanical st
 [q, w], divide the rates w by lambda (displacement amplitudes).
 """
 
+from collections.abc import Callable, Sequence
+from typing import Any
+
 import numpy as np
 from scipy.optimize import linear_sum_assignment
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.modes import conjugates
 
 AMBIGUITY_MARGIN = 0.1   # cost gap to the next candidate below which a match is ambiguous
 FAST_MOVE = 0.3          # relative eigenvalue change per step above which the step is halved
 DISTINCT = 0.5           # candidates more similar than this to each other are one object
+
+
+#: ``normalise(lam, vec) -> vec``: rescales eigenvector rows before matching
+Normaliser = Callable[[NDArray[np.complex128], NDArray[np.complex128]], NDArray[Any]]
+#: ``solve(p, near) -> (lam, vec, payload)``: the decomposition at parameter ``p`` (``near``: the
+#: payload of the neighbouring snapshot, a warm start)
+Solver = Callable[[float, Any], tuple[ArrayLike, ArrayLike, Any]]
 
 
 class Snapshot:
@@ -48,7 +59,8 @@ class Snapshot:
     root or -1; ``payload`` whatever the caller attached (e.g. the steady state).
     """
 
-    def __init__(self, param, lam, vec, normalise=None, payload=None):
+    def __init__(self, param: float, lam: ArrayLike, vec: ArrayLike,
+                 normalise: Normaliser | None = None, payload: Any = None) -> None:
         """Build the blocks: conjugate pairs (exact in LAPACK's output) and real roots."""
         self.param = float(param)
         self.lam = np.asarray(lam, complex)
@@ -75,25 +87,25 @@ class Snapshot:
         self.dim = np.concatenate([np.ones(real.size, int), np.full(upper.size, 2)])
         self._indicator = np.zeros((n, self.dim.size))
         self._indicator[np.arange(n), self.block] = 1.0
-        self._self_similarity = None
+        self._self_similarity: NDArray[np.float64] | None = None
 
-    def indicator(self):
+    def indicator(self) -> NDArray[np.float64]:
         """(n, nb) 0/1 matrix: root i belongs to block b."""
         return self._indicator
 
-    def self_similarity(self):
+    def self_similarity(self) -> NDArray[np.float64]:
         """similarity(self, self), computed once (the match asks for it at every step)."""
         if self._self_similarity is None:
             self._self_similarity = similarity(self, self)
         return self._self_similarity
 
 
-def _columns_unit(x):
+def _columns_unit(x: NDArray[np.float64]) -> NDArray[np.float64]:
     nrm = np.linalg.norm(x, axis=0)
     return x / np.where(nrm > 0, nrm, 1.0)
 
 
-def similarity(s0, s1):
+def similarity(s0: Snapshot, s1: Snapshot) -> NDArray[np.float64]:
     """(n0, n1) subspace similarity of the roots of two snapshots, in [0, 1].
 
     The mean squared cosine of the principal angles between their blocks' subspaces: for a
@@ -106,14 +118,15 @@ def similarity(s0, s1):
     return blocks[s0.block][:, s1.block]
 
 
-def match_cost(s0, s1):
+def match_cost(s0: Snapshot, s1: Snapshot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """(n0, n1) cost matrix: relative eigenvalue distance + subspace dissimilarity."""
     la, lb = s0.lam[:, None], s1.lam[None, :]
     dist = np.abs(la - lb) / np.maximum(1.0, 0.5 * (np.abs(la) + np.abs(lb)))
     return dist + (1.0 - similarity(s0, s1)), dist
 
 
-def match(s0, s1):
+def match(s0: Snapshot, s1: Snapshot
+          ) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp]]:
     """Assign the roots of s0 to those of s1, and say whether the match is trustworthy.
 
     Returns (perm, ambiguous, fast): ``perm[i]`` is the root of s1 continuing root i of s0;
@@ -134,7 +147,7 @@ def match(s0, s1):
     return perm, ambiguous, fast
 
 
-def _pair_conventions(s0, s1, perm):
+def _pair_conventions(s0: Snapshot, s1: Snapshot, perm: NDArray[np.intp]) -> None:
     """Upper stays upper within a pair; merges and splits follow the larger real part."""
     inv = np.empty_like(perm)
     inv[perm] = np.arange(perm.size)
@@ -165,7 +178,8 @@ class Branches:
     ``events`` [dict(kind, param, branches)].
     """
 
-    def __init__(self, snapshots, links, on_grid, events):
+    def __init__(self, snapshots: list[Snapshot], links: list[NDArray[np.intp]],
+                 on_grid: list[int], events: list[dict[str, Any]]) -> None:
         """Chain the step-to-step permutations ``links[k]`` (snapshot k -> k + 1)."""
         self.snapshots = snapshots
         self.params = np.array([s.param for s in snapshots])
@@ -187,16 +201,18 @@ class Branches:
             ev['branches'] = tuple(int(where[r, ev['snapshot']]) for r in ev.pop('roots'))
 
     @property
-    def count(self):
+    def count(self) -> int:
         """Number of branches (= matrix size)."""
         return self.root.shape[0]
 
-    def grid(self, values):
+    def grid(self, values: NDArray[Any]) -> NDArray[Any]:
         """Restrict a (nb, nk) array to the caller's grid: (nb, len(grid))."""
         return values[:, self.on_grid]
 
 
-def track(grid, solve, normalise=None, refine=True, max_halvings=4):
+def track(grid: Sequence[float] | NDArray[np.float64], solve: Solver,
+          normalise: Normaliser | None = None, refine: bool = True,
+          max_halvings: int = 4) -> Branches:
     """Follow every eigenvalue of A(p) along ``grid`` (monotonic) by continuation.
 
     Parameters
@@ -217,7 +233,9 @@ def track(grid, solve, normalise=None, refine=True, max_halvings=4):
     """
     grid = [float(p) for p in grid]
     first = _snapshot(grid[0], solve, None, normalise)
-    snaps, links, on_grid, events = [first], [], [0], []
+    snaps, on_grid = [first], [0]
+    links: list[NDArray[np.intp]] = []
+    events: list[dict[str, Any]] = []
     for target in grid[1:]:
         _advance(snaps, links, events, target, solve, normalise,
                  max_halvings if refine else 0)
@@ -225,12 +243,14 @@ def track(grid, solve, normalise=None, refine=True, max_halvings=4):
     return Branches(snaps, links, on_grid, events)
 
 
-def _snapshot(p, solve, near, normalise):
+def _snapshot(p: float, solve: Solver, near: Any, normalise: Normaliser | None) -> Snapshot:
     lam, vec, payload = solve(p, near)
     return Snapshot(p, lam, vec, normalise=normalise, payload=payload)
 
 
-def _advance(snaps, links, events, target, solve, normalise, max_halvings):
+def _advance(snaps: list[Snapshot], links: list[NDArray[np.intp]], events: list[dict[str, Any]],
+             target: float, solve: Solver, normalise: Normaliser | None,
+             max_halvings: int) -> None:
     """Append snapshots from the last one up to ``target``, halving steps where needed."""
     start = snaps[-1].param
     h = target - start
@@ -260,7 +280,8 @@ def _advance(snaps, links, events, target, solve, normalise, max_halvings):
             depth -= 1
 
 
-def _coalescences(s0, s1, perm, k):
+def _coalescences(s0: Snapshot, s1: Snapshot, perm: NDArray[np.intp],
+                  k: int) -> list[dict[str, Any]]:
     """Merge and split events between snapshots k and k + 1 (roots of s0 named).
 
     A split: the two roots of a pair at p0 are no longer each other's conjugate at p1. A
@@ -269,7 +290,7 @@ def _coalescences(s0, s1, perm, k):
     """
     inv = np.empty_like(perm)
     inv[perm] = np.arange(perm.size)
-    out = []
+    out: list[dict[str, Any]] = []
     for i in np.flatnonzero(s0.lam.imag > 0):
         a = s0.partner[i]
         if s1.partner[perm[i]] != perm[a]:
@@ -281,7 +302,8 @@ def _coalescences(s0, s1, perm, k):
     return out
 
 
-def _event(kind, s0, s1, roots0, roots1, k):
+def _event(kind: str, s0: Snapshot, s1: Snapshot, roots0: Sequence[Any], roots1: Sequence[Any],
+           k: int) -> dict[str, Any]:
     """Event with the parameter where the discriminant (lam_1 - lam_2)^2 changes sign."""
     d0 = ((s0.lam[roots0[0]] - s0.lam[roots0[1]]) ** 2).real
     d1 = ((s1.lam[roots1[0]] - s1.lam[roots1[1]]) ** 2).real
@@ -292,14 +314,32 @@ def _event(kind, s0, s1, roots0, roots1, k):
                 lam=complex(lam))
 
 
-def _near_crossings(s0, s1, perm, ambiguous, k):
+def _near_crossings(s0: Snapshot, s1: Snapshot, perm: NDArray[np.intp],
+                    ambiguous: NDArray[np.intp], k: int) -> list[dict[str, Any]]:
     """One event per ambiguous root (the match stayed ambiguous at the smallest step)."""
     return [dict(kind='near_crossing', param=0.5 * (s0.param + s1.param), snapshot=k,
                  roots=(int(i),), lam=complex(s1.lam[perm[i]])) for i in ambiguous
             if s0.lam[i].imag >= 0]
 
 
-def track_sequence(params, lams, vecs, normalise=None):
-    """Branches of precomputed decompositions (no refinement): lams[k] (n,), vecs[k] (n, n)."""
+def track_sequence(params: Sequence[float], lams: Sequence[ArrayLike], vecs: Sequence[ArrayLike],
+                   normalise: Normaliser | None = None) -> Branches:
+    """Branches of precomputed decompositions (no refinement): lams[k] (n,), vecs[k] (n, n).
+
+    Examples
+    --------
+    The damped oscillator x'' + 2 p x' + x = 0 as a 2x2 family: roots -p +- sqrt(p^2 - 1), a
+    complex pair below critical damping (p = 1) that splits into two real roots above it:
+
+    >>> import numpy as np
+    >>> from mp3_sim.modes import eigen
+    >>> ps = np.linspace(0.5, 1.5, 11)
+    >>> lams, vecs = zip(*(eigen(np.array([[0.0, 1.0], [-1.0, -2.0 * p]])) for p in ps))
+    >>> b = track_sequence(list(ps), lams, vecs)
+    >>> [(e['kind'], round(e['param'], 9)) for e in b.events]
+    [('split', 1.0)]
+    >>> b.grid(b.lam)[:, -1].real.round(4).tolist()   # -1.5 -+ sqrt(1.25) at p = 1.5
+    [-0.382, -2.618]
+    """
     table = {float(p): (lam, vec, None) for p, lam, vec in zip(params, lams, vecs)}
     return track(list(table), lambda p, _near: table[p], normalise=normalise, refine=False)

@@ -14,20 +14,27 @@ plain rows, so the CLI, the study and the ROS analysis node share them.
 import functools
 import math
 import sys
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from scipy.optimize import brentq
+from numpy.typing import NDArray
 
 from mp3_analysis.modes import branches as br
 from mp3_analysis.modes.tracks import MODE_EVENTS, ModeTracks
 from mp3_sim import modes as modal
 from mp3_sim.errors import InputError
 from mp3_sim.trim import newton, newton_from, sweep as trim_sweep
+from mp3_analysis.modes.branches import Snapshot
+from mp3_sim.model import Model
 
 MAIN_MODES = modal.MAIN
 
 
-def steady_states(model, speeds, radius=math.inf, progress=None):
+def steady_states(model: Model, speeds: Sequence[float] | NDArray[np.float64],
+                  radius: float = math.inf,
+                  progress: Callable[..., object] | None = None) -> list[Any]:
     """Steady states at sorted ``speeds``: trim.sweep for the first two, then predictors.
 
     Newton from the polynomial through the last two or three steady states (Lagrange, in
@@ -51,7 +58,7 @@ def steady_states(model, speeds, radius=math.inf, progress=None):
     return out
 
 
-def _extrapolate(trims, v):
+def _extrapolate(trims: Sequence[Any], v: float) -> Any:
     """(x, z, u) at speed v from the Lagrange polynomial through ``trims`` (2 or 3 points)."""
     w = []
     for i, ti in enumerate(trims):
@@ -75,7 +82,9 @@ class EigenSweep:
     ``per_speed`` (per speed, [(lambda, name, vector)] of all roots).
     """
 
-    def __init__(self, model, speeds, radius=math.inf, progress=None, refine=True):
+    def __init__(self, model: Model, speeds: Sequence[float] | NDArray[np.float64],
+                 radius: float = math.inf, progress: Callable[..., object] | None = None,
+                 refine: bool = True) -> None:
         """Run the sweep (SI units; radius inf = straight running)."""
         self.model = model
         self.speeds = np.unique(np.asarray([float(s) for s in speeds]))
@@ -90,7 +99,7 @@ class EigenSweep:
         self.labels = self.branches.grid(self.tracks.label)
         self.events = self._events()
 
-    def _stop_where_no_steady_state(self):
+    def _stop_where_no_steady_state(self) -> None:
         """Keep the speeds up to the first one without a finite linearization (warn once).
 
         In a turn the steady lean grows with v^2 / (g R): past the vehicle's lean limit there
@@ -114,19 +123,20 @@ class EigenSweep:
         self.speeds, self.trims = self.speeds[:k], self.trims[:k]
 
     @functools.cached_property
-    def per_speed(self):
+    def per_speed(self) -> list[list[tuple[complex, str, NDArray[np.complex128]]]]:
         """Per grid speed, [(lambda, name, vector)] of all roots (built when first read)."""
         b = self.branches
         out = []
         for k in b.on_grid:
             s = b.snapshots[k]
-            names = [None] * s.lam.size
+            names: list[Any] = [None] * s.lam.size   # every entry is set below
             for i in range(b.count):
                 names[b.root[i, k]] = self.tracks.label[i, k]
             out.append([(s.lam[r], names[r], s.vec[:, r]) for r in range(s.lam.size)])
         return out
 
-    def _solve(self, speed, near):
+    def _solve(self, speed: float,
+               near: Any) -> tuple[NDArray[np.complex128], NDArray[np.complex128], Any]:
         """Eigen-decomposition at ``speed``; payload the TrimResult (grid or interpolated)."""
         t = self._grid.get(speed)
         if t is None:
@@ -135,7 +145,7 @@ class EigenSweep:
         lam, vec = np.linalg.eig(a)
         return lam, vec, t
 
-    def _trim_between(self, speed, near):
+    def _trim_between(self, speed: float, near: Any) -> Any:
         """Newton at an internal speed from the interpolated bracketing grid trims."""
         k = int(np.clip(np.searchsorted(self.speeds, speed), 1, len(self.speeds) - 1))
         t0, t1 = self.trims[k - 1], self.trims[k]
@@ -147,7 +157,8 @@ class EigenSweep:
             t = newton(self.model, speed, self.radius, near.x, near.z, near.u)
         return t
 
-    def rows(self, include_constraint=False, internal=False):
+    def rows(self, include_constraint: bool = False,
+             internal: bool = False) -> list[dict[str, Any]]:
         """Eigen rows (docs/contracts.md): one per real root or pair (im >= 0) and speed.
 
         ``mode`` is what the root is at that speed, ``branch`` the continuity id;
@@ -176,22 +187,22 @@ class EigenSweep:
                             'on_grid': k in grid})
         return out
 
-    def _vectors(self, k):
+    def _vectors(self, k: int) -> NDArray[np.complex128]:
         """(n, nb) eigenvectors of the branches at snapshot k (branch order)."""
         b = self.branches
         return b.snapshots[k].vec[:, b.root[:, k]]
 
-    def carrier(self, name):
+    def carrier(self, name: str) -> NDArray[np.intp]:
         """(ngrid,) branch carrying mode ``name`` at each grid speed (-1 where absent)."""
         return self.branches.grid(self.tracks.carrier[name][None, :])[0]
 
-    def mode_series(self, name):
+    def mode_series(self, name: str) -> NDArray[np.complex128]:
         """(ngrid,) eigenvalue (im >= 0) of the root that is mode ``name``; nan where absent."""
         c = self.carrier(name)
         z = self.branches.grid(self.branches.lam)[np.maximum(c, 0), np.arange(c.size)]
         return np.where(c >= 0, np.where(z.imag < 0, np.conj(z), z), np.nan)
 
-    def _events(self):
+    def _events(self) -> list[dict[str, Any]]:
         """Tracker and mode events as rows (docs/contracts.md), sorted by speed."""
         b = self.branches
         out = []
@@ -208,16 +219,17 @@ class EigenSweep:
         return sorted(out, key=lambda r: r['speed_mps'])
 
     @staticmethod
-    def _event_row(kind, speed, branches, modes, lam, detail):
+    def _event_row(kind: str, speed: float, branches: Sequence[int], modes: Sequence[str],
+                   lam: complex, detail: str) -> dict[str, Any]:
         return {'kind': kind, 'speed_mps': float(speed),
                 'branches': ';'.join(str(int(i)) for i in branches), 'modes': modes,
                 're': float(lam.real), 'im': float(abs(lam.imag)), 'detail': detail}
 
-    def main_events(self):
+    def main_events(self) -> list[dict[str, Any]]:
         """Return the short list: exchange, appear and vanish of capsize, weave and wobble."""
         return [e for e in self.events if e['kind'] in MODE_EVENTS]
 
-    def _event_speed(self, ev, halvings=8):
+    def _event_speed(self, ev: Mapping[str, Any], halvings: int = 8) -> float:
         """Speed of a mode event, bisected on the pointwise names between two snapshots."""
         b = self.branches
         k, mode = ev['k'], ev['mode']
@@ -233,17 +245,17 @@ class EigenSweep:
             lo, hi = (mid, hi) if same else (lo, mid)
         return 0.5 * (lo + hi)
 
-    def _snapshot(self, v, near):
+    def _snapshot(self, v: float, near: Any) -> Snapshot:
         lam, vec, t = self._solve(v, near)
         return br.Snapshot(v, lam, vec, normalise=self.basis.displacement, payload=t)
 
-    def _root_of(self, mode, snap):
+    def _root_of(self, mode: str, snap: Snapshot) -> int | None:
         """Index of the root of ``snap`` that is ``mode`` (upper member), or None."""
         names = modal.classify(self.basis, snap.lam, snap.vec)
         hits = [r for r, n in enumerate(names) if n == mode and snap.lam[r].imag >= 0]
         return hits[0] if hits else None
 
-    def crossings(self, names=MAIN_MODES):
+    def crossings(self, names: Sequence[str] = MAIN_MODES) -> list[dict[str, Any]]:
         """Stability changes of the modes ``names``: [dict(mode, branch, speed_mps, ...)].
 
         A mode's real part is followed on the root that *is* the mode at each speed (even
@@ -270,14 +282,15 @@ class EigenSweep:
                             'freq_hz': float(abs(z.imag) / (2 * math.pi))})
         return sorted(out, key=lambda r: r['speed_mps'])
 
-    def _mode_root_find(self, name, k, fa, fb):
+    def _mode_root_find(self, name: str, k: int, fa: float,
+                        fb: float) -> tuple[float, complex]:
         """Zero of Re(mode ``name``) between snapshots k and k + 1: (speed, eigenvalue)."""
         b = self.branches
         a, c = b.params[k], b.params[k + 1]
         near = b.snapshots[k].payload
-        seen = {}
+        seen: dict[float, complex] = {}
 
-        def re(v):
+        def re(v: float) -> float:
             snap = self._snapshot(v, near)
             r = self._root_of(name, snap)
             seen[v] = snap.lam[r] if r is not None else complex(np.nan)
@@ -291,7 +304,7 @@ class EigenSweep:
             z = b.lam[self.tracks.carrier[name][k + 1], k + 1]
         return v, z
 
-    def _branch_crossings(self, name):
+    def _branch_crossings(self, name: str) -> list[dict[str, Any]]:
         """Sign changes of every branch labelled ``name`` (any other mode name)."""
         b = self.branches
         out = []
@@ -310,19 +323,19 @@ class EigenSweep:
                                              / (2 * math.pi))})
         return out
 
-    def critical(self):
+    def critical(self) -> list[tuple[str, float, str]]:
         """Speeds where capsize, weave or wobble change stability: [(mode, v, direction)]."""
         return [(c['mode'], c['speed_mps'], c['direction']) for c in self.crossings()]
 
-    def _root_find(self, branch, a, b, fa, fb):
-        def re(v):
+    def _root_find(self, branch: int, a: float, b: float, fa: float, fb: float) -> float:
+        def re(v: float) -> float:
             return self._branch_value(branch, v).real
         try:
             return float(brentq(re, a, b, xtol=1e-10, rtol=1e-12))
         except ValueError:            # the continued root changed sign twice: interpolate
             return float(a - fa * (b - a) / (fb - fa))
 
-    def _branch_value(self, branch, v):
+    def _branch_value(self, branch: int, v: float) -> complex:
         """Eigenvalue of ``branch`` at speed v, continued from the snapshot just below v."""
         b = self.branches
         k = int(np.clip(np.searchsorted(b.params, v, side='right') - 1, 0, b.params.size - 1))
@@ -334,13 +347,14 @@ class EigenSweep:
         return s1.lam[perm[b.root[branch, k]]]
 
 
-def _same_root(s0, r0, s1, r1):
+def _same_root(s0: Snapshot, r0: int, s1: Snapshot, r1: int) -> bool:
     """Whether root r1 of snapshot s1 continues root r0 of s0 (the tracker's match)."""
     perm, _amb, _fast = br.match(s0, s1)
     return perm[r0] == r1 or s1.partner[perm[r0]] == r1
 
 
-def _content_text(groups, shares, floor=0.05):
+def _content_text(groups: Sequence[str], shares: NDArray[np.float64],
+                  floor: float = 0.05) -> str:
     """'roll 0.52; steer 0.30' - the groups holding at least ``floor`` of the content."""
     order = np.argsort(-shares)
     return '; '.join(f'{groups[g]} {shares[g]:.2f}' for g in order if shares[g] >= floor)

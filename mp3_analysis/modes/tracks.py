@@ -15,9 +15,14 @@ another branch; this module records that as an event:
 A mode is never pinned to a branch it has left.
 """
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_sim.modes import MAIN, classify
+from mp3_analysis.modes.branches import Branches
+from mp3_sim.modes import ModeBasis
 
 MODE_EVENTS = ('exchange', 'appear', 'vanish')
 
@@ -31,7 +36,7 @@ class ModeTracks:
     mode, branches, detail)], k the snapshot after the change.
     """
 
-    def __init__(self, branches, basis):
+    def __init__(self, branches: Branches, basis: ModeBasis) -> None:
         """Classify every snapshot's roots (``basis`` the model's mp3_sim.modes.ModeBasis)."""
         b = branches
         nb, nk = b.count, len(b.snapshots)
@@ -40,15 +45,15 @@ class ModeTracks:
             names = np.array(classify(basis, s.lam, s.vec), object)
             self.label[:, k] = names[b.root[:, k]]
         stands = (b.lam.imag >= 0)                    # upper member of a pair, or a real root
-        self.carrier = {}
+        self.carrier: dict[str, NDArray[np.intp]] = {}
         for mode in MAIN:
             hit = (self.label == mode) & stands
             self.carrier[mode] = np.where(hit.any(axis=0), np.argmax(hit, axis=0), -1)
         self.events = self._events(b)
 
-    def _events(self, b):
+    def _events(self, b: Branches) -> list[dict[str, Any]]:
         """Exchange, appear and vanish events of the main modes, in snapshot order."""
-        out = []
+        out: list[dict[str, Any]] = []
         for mode in MAIN:
             c = self.carrier[mode]
             for k in range(1, c.size):
