@@ -56,15 +56,24 @@ never commands a non-finite or absurd input; non-finite targets raise InputError
 
 import math
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from mp3_sim.errors import InputError
 
-if TYPE_CHECKING:
-    from mp3_sim.model import Model
+
+class DriverModel(Protocol):
+    """What the driver reads of its model; :class:`mp3_sim.model.Model` is one.
+
+    A protocol rather than an import of ``Model``: an import, even a type-checking one, is an
+    arrow of the import graph, and ``mp3_sim.model`` reaches ``ament_index_python`` through
+    ``mp3_sim.paths`` (issue 22), which the contracts forbid to ``mp3_driver``.
+    """
+
+    state_names: list[str]      #: state order (names of :attr:`mp3_sim.model.Model.state_names`)
+    vehicle: Any                #: the :class:`mp3_sim.vehicle_params.Vehicle` it was built from
 
 #: Gain schedule against speed (m/s): kp (N m/rad), kd (N m s/rad), cs (N m s/rad on the
 #: steer rate). See the module docstring for how the numbers were chosen.
@@ -147,7 +156,7 @@ class VirtualDriver:
     _phi_ref: float | None
     last: dict[str, float]
 
-    def __init__(self, model: 'Model', speed: float = 10.0, radius: float = math.inf, *,
+    def __init__(self, model: DriverModel, speed: float = 10.0, radius: float = math.inf, *,
                  gains: Mapping[str, float] | None = None) -> None:
         """Read the model's indices and vehicle data, set the targets, reset the loops."""
         self.model = model
