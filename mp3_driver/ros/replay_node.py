@@ -67,7 +67,7 @@ class ReplayNode(Node):
                        '1e-4 .. 1 s', 'send period (s)')
         depth = p.get('qos_depth', 1000, int, positive, '> 0')
         p.check_unknown()
-        self.player = Player(path, topics, remap, rate, loop)
+        self.player = Player(path, topics, remap=remap, rate=rate, loop=loop)
         if not topics:       # all topics: leave out those whose type is not installed here
             missing = [t for t in self.player.topics
                        if not _installed(self.player.publications[remap.get(t, t)])]
@@ -75,7 +75,7 @@ class ReplayNode(Node):
                 self.get_logger().warn(f'not replaying {missing}: their message types are '
                                        'not installed (select them to get an error)')
                 self.player = Player(path, [t for t in self.player.topics if t not in missing],
-                                     remap, rate, loop)
+                                     remap=remap, rate=rate, loop=loop)
         self.pubs = {}
         for topic, type_name in sorted(self.player.publications.items()):
             self.pubs[topic] = self.create_publisher(message_class(type_name), topic, depth)

@@ -14,11 +14,14 @@ import copy
 import functools
 import math
 import os
+from typing import Any
+from collections.abc import Mapping
 
 from mp3_sim.errors import InputError
 from mp3_sim.parameter_ranges import file_ranges, section_file_ranges
 from mp3_sim.parameter_ranges import tyre_unit as parameter_tyre_unit
-from mp3_sim.tyre import MagicFormulaTyre, MFMCTyre, load_tyre, resolve_tyre_path, tyre_kind
+from mp3_sim.tyre import (MagicFormulaTyre, MFMCTyre, TyreModel, load_tyre, resolve_tyre_path,
+                          tyre_kind)
 from mp3_sim.tyre.linear import KEYS as LINEAR_KEYS
 from mp3_sim.tyre.linear import LinearTyre, read_linear
 from mp3_sim.tyre.mfmc import read_mfmc
@@ -33,16 +36,16 @@ _POSITIVE = ('unloaded_radius', 'fz0', 'UNLOADED_RADIUS', 'FNOMIN', 'cornering_s
              'relaxation_length', 'longitudinal_stiffness', 'longitudinal_relaxation_length')
 
 
-def is_tir(path):
+def is_tir(path: str) -> bool:
     """Tell whether a tyre file is a TNO (``.tir``) file rather than a YAML tyre file."""
     return _kind(str(path)) == 'tir'
 
 
-def _kind(path):
+def _kind(path: str) -> str:
     return tyre_kind(path)
 
 
-def check_tyre_override(name, key, value):
+def check_tyre_override(name: str, key: str, value: Any) -> float:
     """Return ``value`` as the float a tyre coefficient override may take (the one check).
 
     ``key`` must be a file key of tyre ``name`` (:func:`tyre_coefficients`); the value must be
@@ -59,14 +62,14 @@ def check_tyre_override(name, key, value):
     return v
 
 
-def tyre_coefficients(name):
+def tyre_coefficients(name: str) -> dict[str, float]:
     """Return ``{file key: float}`` of every number of a tyre file, SI units (module doc)."""
     path = resolve_tyre_path(name)
     return dict(_coefficients(path, os.path.getmtime(path)))
 
 
 @functools.lru_cache(maxsize=64)
-def _coefficients(path, _mtime):
+def _coefficients(path: str, _mtime: float) -> dict[str, float]:
     # cached per file version: studies ask for the same tyre's coefficients many times
     kind = _kind(path)
     if kind == 'tir':
@@ -78,14 +81,14 @@ def _coefficients(path, _mtime):
             for k, v in keys.items() if v is not None}
 
 
-def tyre_unit(path, key):
+def tyre_unit(path: str, key: str) -> str:
     """Return the SI unit of a file key of the tyre file ``path``."""
     if _kind(path) == 'linear':
         return LINEAR_KEYS.get(key, ('-',))[0]
     return parameter_tyre_unit(*key.split('.', 1)) if '.' in key else '-'
 
 
-def tyre_sources(name):
+def tyre_sources(name: str) -> dict[str, str]:
     """Return ``{file key: source}`` of a YAML tyre file (own source, else its section's)."""
     path = resolve_tyre_path(name)
     if is_tir(path):
@@ -104,16 +107,16 @@ def tyre_sources(name):
     return out
 
 
-def raw_yaml(path):
+def raw_yaml(path: str) -> dict[str, Any]:
     """Return the parsed YAML of ``path`` (a private copy; cached per file version)."""
     return _raw(path)
 
 
-def _raw(path):
+def _raw(path: str) -> Any:
     return load_yaml_file(path)
 
 
-def tyre_ranges(name, prefix=''):
+def tyre_ranges(name: str, prefix: str = '') -> list[Any]:
     """Return the :class:`ParameterRange` list of a tyre file (``[]`` for ``.tir`` files).
 
     Keys are ``prefix + <file key>``. A coefficient without its own source takes its section's
@@ -129,7 +132,8 @@ def tyre_ranges(name, prefix=''):
     return section_file_ranges(_raw(path), path, prefix=prefix)
 
 
-def load_tyre_with(name, overrides, side=None):
+def load_tyre_with(name: str, overrides: Mapping[str, float],
+                   side: str | None = None) -> TyreModel:
     """Load tyre ``name`` with ``overrides`` ``{file key: float}`` applied (module doc).
 
     The file is read as usual (:func:`mp3_sim.tyre.load_tyre`); the copy gets the new
@@ -141,10 +145,12 @@ def load_tyre_with(name, overrides, side=None):
     overrides = {key: check_tyre_override(name, key, v) for key, v in overrides.items()}
     tyre_name = os.path.splitext(os.path.basename(path))[0]
     kind = _kind(path)
+    tyre: TyreModel
     if kind == 'tir':
         tir = read_tir(path)
         for key, v in overrides.items():
-            tir.set(*key.split('.', 1), float(v))
+            section, coefficient = key.split('.', 1)
+            tir.set(section, coefficient, float(v))
         tyre = MagicFormulaTyre(tir, name=tyre_name)
     elif kind == 'linear':
         params, doc = read_linear(path)

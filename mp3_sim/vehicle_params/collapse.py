@@ -7,6 +7,7 @@ strings) and the source strings (``None`` for plain-string entries).
 """
 
 import math
+from typing import Any
 
 import yaml
 
@@ -14,7 +15,7 @@ from mp3_sim.errors import InputError
 from mp3_sim.yaml_io import load_yaml_file
 
 
-def read_yaml(path):
+def read_yaml(path: str) -> dict[str, Any]:
     """Return the top-level mapping of the YAML file ``path`` (InputError naming the line)."""
     try:
         raw = load_yaml_file(path)
@@ -31,7 +32,7 @@ def read_yaml(path):
 
 
 
-def number(x, path, key):
+def number(x: object, path: str, key: str) -> float:
     """Return ``x`` as a finite float; InputError naming ``key`` otherwise."""
     if isinstance(x, bool) or not isinstance(x, (int, float)):
         raise InputError(f'{key} must be a number, got {x!r}', where=path)
@@ -41,7 +42,7 @@ def number(x, path, key):
     return x
 
 
-def collapse_value(v, path, key):
+def collapse_value(v: object, path: str, key: str) -> float | str | list[float] | dict[str, float]:
     """Turn a ``value`` (number, list of numbers, flat mapping of numbers) into floats."""
     if isinstance(v, (list, tuple)):
         return [number(x, path, f'{key}[{i}]') for i, x in enumerate(v)]
@@ -52,14 +53,14 @@ def collapse_value(v, path, key):
     return number(v, path, key)
 
 
-def broadcast(value, source):
+def broadcast(value: Any, source: str) -> Any:
     """Return the source tree of ``value``: ``source`` per entry of a mapping, else itself."""
     if isinstance(value, dict):
         return {k: source for k in value}
     return source
 
 
-def collapse(node, path, key=''):
+def collapse(node: Any, path: str, key: str = '') -> tuple[Any, Any]:
     """Return ``(data, sources)`` for a raw YAML subtree; see the module docstring."""
     if isinstance(node, dict):
         if 'value' in node:
