@@ -196,7 +196,10 @@ def _steiner(mass: float, offset: NDArray[np.float64]) -> NDArray[np.float64]:
     return mass * (offset @ offset * np.eye(3) - np.outer(offset, offset))
 
 
-def rider_parts(d: dict[str, Any]) -> tuple[tuple[float, NDArray[np.float64], NDArray[np.float64]], ...]:
+RiderPart = tuple[float, NDArray[np.float64], NDArray[np.float64]]   # mass, com, inertia
+
+
+def rider_parts(d: dict[str, Any]) -> tuple[RiderPart, ...]:
     """Return (mass, com (3,), inertia (3, 3)) of the rider and of its upper body (leaning).
 
     The upper body is given outright or as shares of the rider (SCHEMA.md): the numbers the
