@@ -6,6 +6,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from mp3_sim.model import Model
 from mp3_sim.multibody import vee
 from mp3_sim.vehicle_model import assemble_system
 from mp3_sim.vehicle_params import load_vehicle
@@ -21,9 +22,15 @@ def test_kane_form_equals_lagrange(name, variant):
     b2, h2 = system.lagrange_terms()     # d/dt dT/dq' - dT/dq, all by AD (paper eq. 1)
     syms = ca.symvar(ca.vertcat(ca.vec(b1), h1, ca.vec(b2), h2))
     fun = ca.Function('diff', [ca.vertcat(*syms)], [b1 - b2, h1 - h2, h2, b2])
+    # the parameters are symbols of the model too (parameters as inputs): they take the
+    # vehicle's own values (a random mass share, radius or spring-table breakpoint has no
+    # body); states, rates and inputs are random, of the size of a ride (0.3 rad, 0.3 m/s)
+    model = Model(vehicle, variant, compiled=False)
+    own = dict(zip(model.definition.param.names, model.p), dissipation=1.0)
     rng = np.random.default_rng(11)
     for _ in range(5):
-        db, dh, h, b = (np.array(a) for a in fun(rng.normal(size=len(syms))))
+        point = [own[s.name()] if s.name() in own else 0.3 * rng.normal() for s in syms]
+        db, dh, h, b = (np.array(a) for a in fun(point))
         # the same sums in another order: equal to rounding
         assert np.max(np.abs(db)) <= 1e-12 * max(1.0, np.max(np.abs(b)))
         assert np.max(np.abs(dh)) <= 1e-12 * max(1.0, np.max(np.abs(h)))
