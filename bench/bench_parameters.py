@@ -26,9 +26,8 @@ import numpy as np
 from bench.harness import report
 from mp3_analysis.robustness.evaluate import Task, run_sample
 from mp3_sim import model as model_module
-from mp3_sim.tyre import mfmc
 from mp3_sim.vehicle_model import build_model
-from mp3_sim.vehicle_params import collapse
+from mp3_sim import yaml_io
 
 
 def _tasks(n, seed, compiled):
@@ -53,8 +52,7 @@ def _rebuilding_definition(vehicle, variant, tyres):
 def _before():
     saved = model_module._definition
     model_module._definition = _rebuilding_definition
-    collapse._parse_yaml.cache_clear()
-    mfmc._parse_tyre_yaml.cache_clear()
+    yaml_io._parsed.cache_clear()
     try:
         yield
     finally:
@@ -64,8 +62,7 @@ def _before():
 def _sample_seconds(task, old):
     with (_before() if old else contextlib.nullcontext()):
         if old:     # every file parse of the sample happens again, as before
-            collapse._parse_yaml.cache_clear()
-            mfmc._parse_tyre_yaml.cache_clear()
+            yaml_io._parsed.cache_clear()
         t0 = time.perf_counter()
         row = run_sample(task)
         seconds = time.perf_counter() - t0
