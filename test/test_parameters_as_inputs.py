@@ -38,9 +38,11 @@ def test_upper_body_share_keeps_the_nominal_split(name):
 def test_model_parts_recombine_into_the_rider(name):
     """Upper body + rest, by parallel axes about the rider's centre, give the file's rider."""
     vehicle = load_vehicle(name, overrides=['rider.mass=95', 'rider.com.z=1.06'])
-    bodies = {b.name: b for b in Model(vehicle, 'full', compiled=False).bodies()}
-    poses = Model(vehicle, 'full', compiled=False).body_poses(
-        Model(vehicle, 'full', compiled=False).straight_state(5.0))
+    # the rider's upper body is a body of its own only where its lean joint is free: the
+    # compliant variant (the paper's 14-DOF full model keeps the rider in one piece)
+    model = Model(vehicle, 'compliant', compiled=False)
+    bodies = {b.name: b for b in model.bodies()}
+    poses = model.body_poses(model.straight_state(5.0))
     (m, c, inertia), (mu, cu, iu) = rider_parts(vehicle.data)
     up, rest = bodies['rider_upper'], bodies['rider']
     assert up.mass + rest.mass == pytest.approx(m, rel=1e-14)
