@@ -26,15 +26,21 @@ References: Sharp, Evangelou & Limebeer (2004) §2; Pacejka (2012) ch. 11; Cossa
 *Motorcycle Dynamics* (2006) ch. 2.
 """
 
-from collections.abc import Sequence
-from typing import Any
+from typing import Any, Protocol
 
 from mp3_sim.symbolic import Backend, Value
 
 __all__ = ['toroidal_contact']
 
 
-def toroidal_contact(center: Sequence[Value], spin_axis: Sequence[Value], radius: Value,
+class Indexable(Protocol):
+    """A 3-vector read by index: a tuple, a NumPy array (3,) or (3, N), a CasADi column."""
+
+    def __getitem__(self, index: int, /) -> Any:
+        """Return component ``index``."""
+
+
+def toroidal_contact(center: Indexable, spin_axis: Indexable, radius: Value,
                      crown_radius: Value,
                      ops: Backend) -> tuple[Any, Any, Any, tuple[Any, Any]]:
     """Return ``(point, penetration, camber, (x_c, y_c))`` of a toroidal tyre on z = 0.

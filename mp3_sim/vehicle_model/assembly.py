@@ -3,21 +3,24 @@
 """The build pipeline: coordinates -> kinematics -> bodies -> forces -> equations."""
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 
 from mp3_sim.errors import InputError
 from mp3_sim.multibody import System
 from mp3_sim.tyre_adapter import load_vehicle_tyres
-from mp3_sim.vehicle_model.bodies import body_pose_expressions, place_bodies
+from mp3_sim.vehicle_model.bodies import PlacedBody, body_pose_expressions, place_bodies
 from mp3_sim.vehicle_model.definition import (ARG_NAMES, INPUT_NAMES, LEAN_INPUT, BodyInfo,
                                               ModelDefinition)
-from mp3_sim.vehicle_model.equations import (PLANAR_RATES, Substitution, accelerations,
-                                             reduced_state)
-from mp3_sim.vehicle_model.forces import (add_drag, add_rider_inputs, add_spring_dampers,
-                                          add_tyre_forces)
-from mp3_sim.vehicle_model.kinematics import coordinate_set, vehicle_kinematics
-from mp3_sim.vehicle_model.parameters import ParamReader
+from mp3_sim.vehicle_model.equations import (PLANAR_RATES, ReducedState, Substitution,
+                                             accelerations, reduced_state)
+from mp3_sim.vehicle_model.forces import (TyreForces, add_drag, add_rider_inputs,
+                                          add_spring_dampers, add_tyre_forces)
+from mp3_sim.vehicle_model.kinematics import (Coordinates, Kinematics, coordinate_set,
+                                              vehicle_kinematics)
+from mp3_sim.vehicle_model.parameters import ParamReader, Params
+from mp3_sim.vehicle_params.vehicle import Vehicle
 
 #: Model variants: the paper's 14-DOF ``full`` model (rigid frame, rider fixed), the
 #: ``simplified`` one (locked suspensions, rigid thin tyres) and ``compliant`` (``full`` plus
@@ -29,30 +32,31 @@ VARIANTS = ('full', 'simplified', 'compliant')
 class AssembledSystem:
     """The multibody system of one vehicle and variant, before reduction to x' = f."""
 
-    vehicle: object        #: the Vehicle it was built from
+    vehicle: Vehicle       #: the Vehicle it was built from
     variant: str           #: 'full' | 'simplified' (the Whipple bicycle is always simplified)
-    tyres: dict            #: 'rear', 'front' -> tyre model ('noslip_gain' for Whipple)
-    coords: object         #: :class:`~.kinematics.Coordinates`
+    tyres: dict[str, Any]  #: 'rear', 'front' -> tyre model ('noslip_gain' for Whipple)
+    coords: Coordinates    #: :class:`~.kinematics.Coordinates`
     reader: ParamReader    #: the parameters read, :attr:`params`
-    kinematics: object     #: :class:`~.kinematics.Kinematics` (frames, wheels, springs)
+    kinematics: Kinematics  #: :class:`~.kinematics.Kinematics` (frames, wheels, springs)
     system: System         #: bodies and forces, :meth:`System.equations`
-    bodies: list           #: :class:`~.bodies.PlacedBody`, order of the system's bodies
+    bodies: list[PlacedBody]  #: :class:`~.bodies.PlacedBody`, order of the system's bodies
     inputs: ca.SX          #: input symbols [steering torque (N m), drive force (N)]
-    strokes: list          #: (file section, stroke SX) of each spring-damper
-    tyre_forces: object    #: :class:`~.forces.TyreForces`
+    strokes: list[tuple[str, ca.SX]]  #: (file section, stroke SX) of each spring-damper
+    tyre_forces: TyreForces  #: :class:`~.forces.TyreForces`
 
     @property
-    def params(self):
+    def params(self) -> Params:
         """The symbolic parameter vector (:class:`~.parameters.Params`)."""
         return self.reader.params
 
     @property
-    def rigid(self):
+    def rigid(self) -> bool:
         """Simplified variant: locked suspensions and rigid contacts."""
         return self.variant == 'simplified'
 
 
-def assemble_system(vehicle, variant='full', tyres=None):
+def assemble_system(vehicle: Vehicle, variant: str = 'full',
+                    tyres: dict[str, Any] | None = None) -> AssembledSystem:
     """Build the multibody system of ``vehicle`` (kinematics, bodies, forces).
 
     Parameters
@@ -93,7 +97,8 @@ def assemble_system(vehicle, variant='full', tyres=None):
                            inputs, strokes, tyre_forces)
 
 
-def build_model(vehicle, variant='full', tyres=None):
+def build_model(vehicle: Vehicle, variant: str = 'full',
+                tyres: dict[str, Any] | None = None) -> ModelDefinition:
     """Build the symbolic model (:class:`ModelDefinition`) of ``vehicle`` in ``variant``.
 
     Parameters are as :func:`assemble_system`; the result holds no numbers (they are the
@@ -102,7 +107,7 @@ def build_model(vehicle, variant='full', tyres=None):
     return model_definition(assemble_system(vehicle, variant, tyres))
 
 
-def model_definition(assembled):
+def model_definition(assembled: AssembledSystem) -> ModelDefinition:
     """Reduce an :class:`AssembledSystem` to first-order equations and declare the model."""
     state = reduced_state(assembled)
     sub = Substitution(assembled, state)
@@ -121,7 +126,8 @@ def model_definition(assembled):
     return _declare(assembled, state, args, xdot, residual, outputs)
 
 
-def _outputs(assembled, state, sub, mass, mass_s, reactions):
+def _outputs(assembled: AssembledSystem, state: ReducedState, sub: Substitution, mass: ca.SX,
+             mass_s: ca.SX, reactions: ca.SX) -> dict[str, ca.SX]:
     """Named diagnostics: tyre forces, energies, penetrations, strokes, full coordinates."""
     coords = assembled.coords
     outputs = {name: sub(value) for name, value in assembled.tyre_forces.outputs.items()}
@@ -140,7 +146,8 @@ def _outputs(assembled, state, sub, mass, mass_s, reactions):
     return outputs
 
 
-def _declare(assembled, state, args, xdot, residual, outputs):
+def _declare(assembled: AssembledSystem, state: ReducedState, args: list[ca.SX], xdot: ca.SX,
+             residual: ca.SX, outputs: dict[str, ca.SX]) -> ModelDefinition:
     """Fill the :class:`ModelDefinition` of the reduced equations."""
     coords = assembled.coords
     labels = [wheel.label for wheel in assembled.kinematics.wheels]
@@ -170,14 +177,14 @@ def _declare(assembled, state, args, xdot, residual, outputs):
         body_poses=_pose_function(assembled), body_properties=_property_function(assembled))
 
 
-def _pose_function(assembled):
+def _pose_function(assembled: AssembledSystem) -> ca.Function:
     """(q_full, p) -> ground positions (3, nb) and rotations (3, 3 nb) of the bodies."""
     positions, rotations = body_pose_expressions(assembled.bodies, assembled.coords)
     return ca.Function('body_poses', [assembled.coords.q, assembled.params.vector()],
                        [positions, rotations], ['q_full', 'p'], ['positions', 'rotations'])
 
 
-def _property_function(assembled):
+def _property_function(assembled: AssembledSystem) -> ca.Function:
     """Map p to masses (nb,), inertia tensors (3, 3 nb; body axes, kg m^2), wheel radii (nb,)."""
     masses = ca.vertcat(*[item.body.mass for item in assembled.bodies])
     inertias = ca.horzcat(*[item.body.inertia for item in assembled.bodies])

@@ -12,9 +12,9 @@ from typing import NamedTuple
 
 import casadi as ca
 
-from mp3_sim.multibody import Body, inertia_tensor, rot_y
-from mp3_sim.vehicle_model.kinematics import EY
-from mp3_sim.vehicle_model.parameters import BodySection
+from mp3_sim.multibody import Body, System, inertia_tensor, rot_y
+from mp3_sim.vehicle_model.kinematics import EY, Coordinates, Kinematics, WheelSpec
+from mp3_sim.vehicle_model.parameters import BodySection, ParamReader
 
 
 class BodyEntry(NamedTuple):
@@ -32,10 +32,10 @@ class PlacedBody:
 
     body: Body              #: the multibody body (mass, com, rot, inertia: SX)
     frame: str              #: frame it rides on
-    wheel: object = None    #: its :class:`~.kinematics.WheelSpec` when it is a wheel
+    wheel: WheelSpec | None = None  #: its :class:`~.kinematics.WheelSpec` when it is a wheel
 
 
-def body_table(kin):
+def body_table(kin: Kinematics) -> list[BodyEntry]:
     """Return the :class:`BodyEntry` rows of the kinematics' frames, in assembly order.
 
     Wheels are not rows: they are placed from :attr:`Kinematics.wheels` (their mass data is
@@ -55,7 +55,7 @@ def body_table(kin):
     return rows
 
 
-def front_rows(kin, side):
+def front_rows(kin: Kinematics, side: str) -> list[BodyEntry]:
     """Rows of one front assembly: outer tube, steered parts, lever or slider."""
     rows = []
     if f'tube_{side}' in kin.frames:
@@ -68,7 +68,8 @@ def front_rows(kin, side):
     return rows
 
 
-def place_bodies(system, kin, coords, reader):
+def place_bodies(system: System, kin: Kinematics, coords: Coordinates,
+                 reader: ParamReader) -> list[PlacedBody]:
     """Add every body of the table and the wheels to ``system``; return the PlacedBody list.
 
     Parameters
@@ -95,7 +96,7 @@ def place_bodies(system, kin, coords, reader):
     return placed
 
 
-def rider_lower_body(rider, upper):
+def rider_lower_body(rider: BodySection, upper: BodySection) -> BodySection:
     """Return the :class:`BodySection` of ``rider`` minus its ``upper`` part (parallel axes).
 
     Both are sections about their own mass centres (vehicle axes); the result has mass
@@ -103,8 +104,9 @@ def rider_lower_body(rider, upper):
     with the upper body's, gives back the rider's: the rigid-rider model is recovered exactly
     when the lean joint is stiff.
     """
-    def steiner(mass, offset):
+    def steiner(mass: ca.SX, offset: ca.SX) -> ca.SX:
         return mass * (ca.dot(offset, offset) * ca.SX.eye(3) - offset @ offset.T)
+    assert rider.com is not None and upper.com is not None, 'the rider parts need mass centres'
     mass = rider.mass - upper.mass
     com = (rider.mass * rider.com - upper.mass * upper.com) / mass
     inertia = (rider.inertia - upper.inertia - steiner(upper.mass, upper.com - rider.com)
@@ -112,23 +114,31 @@ def rider_lower_body(rider, upper):
     return BodySection(mass, com, inertia)
 
 
-def _place_row(system, kin, reader, row):
+def _place_row(system: System, kin: Kinematics, reader: ParamReader,
+               row: BodyEntry) -> list[PlacedBody]:
     y = kin.frame_y.get(row.frame, 0.0)
+    section: BodySection | None
     if row.name == 'rider_upper':
-        section = reader.upper_body(reader.section('rider', y), row.section, y)
+        rider = reader.section('rider', y)
+        assert rider is not None, 'a rider lean joint needs a rider'
+        section = reader.upper_body(rider, row.section, y)
     else:
         section = reader.section(row.section, y=y, com_key=row.com_key)
     if section is None:
         return []
     if row.name == 'rider' and kin.split_rider:
-        section = rider_lower_body(section, reader.upper_body(section, 'rider_lean.upper_body'))
+        upper = reader.upper_body(section, 'rider_lean.upper_body')
+        assert upper is not None, 'a split rider has an upper body'
+        section = rider_lower_body(section, upper)
+    assert section.com is not None, f'{row.section}: a body needs its mass centre'
     frame = kin.frames[row.frame]
     body = system.add_body(Body(row.name, section.mass, frame.point(section.com), frame.rot,
                                 section.inertia, omega=frame.omega))
     return [PlacedBody(body, row.frame)]
 
 
-def _place_engine_spin(system, kin, coords, reader):
+def _place_engine_spin(system: System, kin: Kinematics, coords: Coordinates,
+                       reader: ParamReader) -> list[PlacedBody]:
     """Place the parts turning at engine speed (``rear_unit.engine_spin``): gyroscopic.
 
     A massless body on the rear unit with the spin inertia about its y axis, spinning at
@@ -149,7 +159,8 @@ def _place_engine_spin(system, kin, coords, reader):
     return [PlacedBody(body, 'rear_unit')]
 
 
-def _place_wheel(system, kin, coords, reader, wheel):
+def _place_wheel(system: System, kin: Kinematics, coords: Coordinates, reader: ParamReader,
+                 wheel: WheelSpec) -> PlacedBody:
     """Place a wheel: axisymmetric, its spin a rate about the frame's y axis (not in rot)."""
     key = f'{wheel.tyre}_wheel'
     mass, ixx, iyy = reader.wheel(key)
@@ -161,13 +172,15 @@ def _place_wheel(system, kin, coords, reader, wheel):
     return PlacedBody(body, wheel.frame, wheel)
 
 
-def body_pose_expressions(placed, coords):
+def body_pose_expressions(placed: list[PlacedBody],
+                          coords: Coordinates) -> tuple[ca.SX, ca.SX]:
     """Ground pose of every body as SX: positions (3, n) and rotations (3, 3 n), stacked.
 
     The position is the body's mass centre (the wheel centre for a wheel); a wheel's
     rotation includes its spin angle about the axle, which the equations leave out.
     """
-    positions, rotations = [], []
+    positions: list[ca.SX] = []
+    rotations: list[ca.SX] = []
     for item in placed:
         rot = item.body.rot
         if item.wheel is not None:

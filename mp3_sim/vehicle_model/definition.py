@@ -3,9 +3,11 @@
 """The model contract: :class:`ModelDefinition`, what a built model declares to its users."""
 
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import casadi as ca
+
+from mp3_sim.vehicle_model.parameters import Params
 
 #: Names of the inputs u (N m, N); a model with a rider lean joint adds LEAN_INPUT (N m).
 INPUT_NAMES = ('steering_torque', 'drive_force')
@@ -26,7 +28,7 @@ class ModelSymbols(NamedTuple):
     g: ca.SX       #: algebraic residual (nz,), N
 
     @property
-    def args(self):
+    def args(self) -> list[ca.SX]:
         """The argument list ``[x, z, u, p, diss]``."""
         return [self.x, self.z, self.u, self.p, self.diss]
 
@@ -36,8 +38,8 @@ class BodyInfo(NamedTuple):
 
     name: str            #: e.g. 'main_body', 'rider', 'wheel_left'
     frame: str           #: frame of the kinematic chain it rides on
-    wheel: str = None    #: wheel label ('rear', 'front', 'left', 'right') for a wheel
-    tyre: str = None     #: 'rear' or 'front' (which tyre model) for a wheel
+    wheel: str | None = None    #: wheel label ('rear', 'front', 'left', 'right') for a wheel
+    tyre: str | None = None     #: 'rear' or 'front' (which tyre model) for a wheel
 
 
 @dataclass
@@ -52,35 +54,36 @@ class ModelDefinition:
     vehicle_name: str           #: vehicle the structure was built from
     architecture: str           #: 'three_wheeler' | 'two_wheeler' | 'whipple'
     variant: str                #: 'full' | 'simplified'
-    coords_full: list           #: coordinates of the multibody system (free and dependent)
-    coords_independent: list    #: free coordinates (``coords_full`` minus dependent)
-    coords_dependent: list      #: solved from the rigid contacts (simplified), else []
-    q_names: list               #: position states: independent minus ignorable coordinates
-    w_names: list               #: rate states: 'u', 'v', 'r' then '<coordinate>_dot'
-    rate_coords: list           #: coordinate of each rate state
-    s_names: list               #: tyre slip states '<wheel>.slip_x', '<wheel>.slip_y' (m)
-    state_names: list           #: q_names + w_names + s_names (order of x)
-    z_names: list               #: algebraic loads '<wheel>.fz' (N)
-    input_names: list           #: 'steering_torque' (N m), 'drive_force' (N)
-    param: object               #: :class:`~.parameters.Params` (names and getters of p)
-    tyre_labels: list           #: wheel labels, rear first
+    coords_full: list[str]      #: coordinates of the multibody system (free and dependent)
+    coords_independent: list[str]  #: free coordinates (``coords_full`` minus dependent)
+    coords_dependent: list[str]  #: solved from the rigid contacts (simplified), else []
+    q_names: list[str]          #: position states: independent minus ignorable coordinates
+    w_names: list[str]          #: rate states: 'u', 'v', 'r' then '<coordinate>_dot'
+    rate_coords: list[str]      #: coordinate of each rate state
+    s_names: list[str]          #: tyre slip states '<wheel>.slip_x', '<wheel>.slip_y' (m)
+    state_names: list[str]      #: q_names + w_names + s_names (order of x)
+    z_names: list[str]          #: algebraic loads '<wheel>.fz' (N)
+    input_names: list[str]      #: 'steering_torque' (N m), 'drive_force' (N)
+    param: Params               #: :class:`~.parameters.Params` (names and getters of p)
+    tyre_labels: list[str]      #: wheel labels, rear first
     f: ca.Function              #: (x, z, u, p, diss) -> x'
     g: ca.Function              #: (x, z, u, p, diss) -> contact reaction - load used (nz,)
     outputs: ca.Function        #: (x, z, u, p, diss) -> stacked diagnostics (below)
-    output_names: list          #: names of the stacked outputs (tyre forces, energies...)
-    output_sizes: list          #: their sizes (a matrix is column-major)
-    spring_keys: list           #: vehicle-file section of each 'stroke<i>.<key>' output
-    bodies: list                #: :class:`BodyInfo` of every body, order of the poses
+    output_names: list[str]     #: names of the stacked outputs (tyre forces, energies...)
+    output_sizes: list[int]     #: their sizes (a matrix is column-major)
+    spring_keys: list[str]      #: vehicle-file section of each 'stroke<i>.<key>' output
+    bodies: list[BodyInfo]      #: :class:`BodyInfo` of every body, order of the poses
     body_poses: ca.Function     #: (q_full (n,), p) -> (positions (3, nb), rotations (3, 3nb))
     body_properties: ca.Function  #: p -> (masses (nb,), inertias (3, 3nb), wheel radii (nb,))
-    numeric_functions: dict = field(default_factory=dict)  #: filled by mp3_sim.model
+    #: filled by mp3_sim.model
+    numeric_functions: dict[str, Any] = field(default_factory=dict)
 
     @property
-    def n_z(self):
+    def n_z(self) -> int:
         """Number of algebraic variables (rigid contacts)."""
         return len(self.z_names)
 
-    def symbols(self):
+    def symbols(self) -> ModelSymbols:
         """Return fresh :class:`ModelSymbols` with f and g evaluated on them.
 
         The one place the numeric layers (:mod:`mp3_sim.model`, :mod:`mp3_sim.integrators`)

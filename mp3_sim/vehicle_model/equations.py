@@ -10,10 +10,14 @@ KKT solve with the contact reactions as multipliers (rigid contacts).
 """
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import casadi as ca
 
 from mp3_sim.vehicle_model.kinematics import IGNORABLE
+
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_model.assembly import AssembledSystem
 
 #: Unrolled Newton steps for the dependent coordinates (quadratic from the upright guess).
 NEWTON_STEPS = 6
@@ -26,15 +30,15 @@ class ReducedState:
     """The state vector x and the full coordinates and rates as expressions of it."""
 
     x: ca.SX             #: state symbols [q (non-ignorable), w (rates), s (slip states)]
-    q_names: list        #: non-ignorable independent coordinates (order of x[:nq])
-    rate_coords: list    #: independent coordinates whose rates are w
+    q_names: list[str]   #: non-ignorable independent coordinates (order of x[:nq])
+    rate_coords: list[str]  #: independent coordinates whose rates are w
     q_full: ca.SX        #: every coordinate (n,), ignorable ones 0, dependent ones solved
     qd_full: ca.SX       #: every coordinate rate (n,)
     slip: ca.SX          #: the slip-state part of x
-    constraint_jacobian: ca.SX = None   #: d(penetrations)/dq, rigid variant only
+    constraint_jacobian: ca.SX | None = None   #: d(penetrations)/dq, rigid variant only
 
 
-def reduced_state(assembled):
+def reduced_state(assembled: 'AssembledSystem') -> ReducedState:
     """Return the :class:`ReducedState` of an :class:`~.assembly.AssembledSystem`."""
     coords = assembled.coords
     index = {name: i for i, name in enumerate(coords.full)}
@@ -50,24 +54,25 @@ def reduced_state(assembled):
     qd_full = [ca.SX(0)] * len(coords.full)
     for i, name in enumerate(rate_coords):
         qd_full[index[name]] = w_part[i]
-    state = ReducedState(x, q_names, rate_coords, None, None, x[len(q_names) + len(rate_coords):])
+    constraint_jacobian = None
     if coords.dependent:
         penetrations = ca.vertcat(*assembled.tyre_forces.penetrations)
-        state.constraint_jacobian = ca.jacobian(penetrations, coords.q)
+        constraint_jacobian = ca.jacobian(penetrations, coords.q)
         q_full = _solve_dependent(assembled, penetrations, q_full, index)
-        qd_full = _dependent_rates(assembled, state.constraint_jacobian, q_full, qd_full, index)
-    state.q_full, state.qd_full = ca.vertcat(*q_full), ca.vertcat(*qd_full)
-    return state
+        qd_full = _dependent_rates(assembled, constraint_jacobian, q_full, qd_full, index)
+    return ReducedState(x, q_names, rate_coords, ca.vertcat(*q_full), ca.vertcat(*qd_full),
+                        x[len(q_names) + len(rate_coords):], constraint_jacobian)
 
 
-def _solve_dependent(assembled, penetrations, q_full, index):
+def _solve_dependent(assembled: 'AssembledSystem', penetrations: ca.SX, q_full: list[ca.SX],
+                     index: dict[str, int]) -> list[ca.SX]:
     """Dependent coordinates from zero penetrations: Newton steps unrolled in SX."""
     coords = assembled.coords
     dep = [index[name] for name in coords.dependent]
     ind = [index[name] for name in coords.independent]
     q_dep = ca.SX.sym('qdep', len(dep))
     q_ind = ca.SX.sym('qind', len(ind))
-    q_mixed = [None] * len(coords.full)
+    q_mixed = [ca.SX(0)] * len(coords.full)   # every entry is set below
     for k, i in enumerate(ind):
         q_mixed[i] = q_ind[k]
     for k, i in enumerate(dep):
@@ -88,7 +93,9 @@ def _solve_dependent(assembled, penetrations, q_full, index):
     return q_full
 
 
-def _dependent_rates(assembled, constraint_jacobian, q_full, qd_full, index):
+def _dependent_rates(assembled: 'AssembledSystem', constraint_jacobian: ca.SX,
+                     q_full: list[ca.SX], qd_full: list[ca.SX],
+                     index: dict[str, int]) -> list[ca.SX]:
     """Rates of the dependent coordinates: J_dep qd_dep = -J_ind qd_ind."""
     coords = assembled.coords
     dep = [index[name] for name in coords.dependent]
@@ -105,7 +112,7 @@ def _dependent_rates(assembled, constraint_jacobian, q_full, qd_full, index):
 class Substitution:
     """Maps expressions of (q, qd, s, z) of the system onto the reduced state and loads."""
 
-    def __init__(self, assembled, state):
+    def __init__(self, assembled: 'AssembledSystem', state: ReducedState) -> None:
         """Substitute ``state`` (ReducedState) and fresh load symbols ``z``."""
         tyres = assembled.tyre_forces
         self.z = ca.SX.sym('z', tyres.loads.numel())
@@ -113,12 +120,13 @@ class Substitution:
                                 tyres.loads)
         self._to = ca.vertcat(state.q_full, state.qd_full, state.slip, self.z)
 
-    def __call__(self, expr):
+    def __call__(self, expr: ca.SX) -> ca.SX:
         """``expr`` as an expression of the reduced state and the loads."""
         return ca.substitute(expr, self._from, self._to)
 
 
-def accelerations(assembled, state, sub, mass, bias):
+def accelerations(assembled: 'AssembledSystem', state: ReducedState, sub: Substitution,
+                  mass: ca.SX, bias: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
     """Coordinate accelerations q'' (n,) and contact reactions lambda (N, rigid only).
 
     The planar equations are written for body-frame velocities of P2 (eq. 5) at psi = 0:

@@ -8,13 +8,19 @@ points (:func:`mp3_sim.tyre.toroidal_contact`, the one contact geometry of the p
 """
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 
+from mp3_sim.multibody import System
 from mp3_sim.spring import hermite_force
 from mp3_sim.symbolic import ops_for
+from mp3_sim.tyre.base import TyreModel
 from mp3_sim.tyre.contact import toroidal_contact
-from mp3_sim.vehicle_model.kinematics import EX, EY, EZ
+from mp3_sim.vehicle_model.bodies import PlacedBody
+from mp3_sim.vehicle_model.kinematics import (EX, EY, EZ, Coordinates, Kinematics,
+                                              SpringDamperSpec, WheelSpec)
+from mp3_sim.vehicle_model.parameters import ParamReader
 
 #: Width (N) over which a radial tyre force is rounded off at lift-off (smooth max(F, 0)).
 CONTACT_EPS = 0.1
@@ -22,12 +28,13 @@ CONTACT_EPS = 0.1
 DRAG_EPS = 1e-4
 
 
-def smooth_pos(x, eps):
+def smooth_pos(x: ca.SX, eps: float) -> ca.SX:
     """max(x, 0) rounded over ``eps`` (for contact forces that may not pull)."""
     return 0.5 * (x + ca.sqrt(x * x + eps * eps))
 
 
-def add_spring_dampers(system, reader, springs):
+def add_spring_dampers(system: System, reader: ParamReader,
+                       springs: list[SpringDamperSpec]) -> list[tuple[str, ca.SX]]:
     """Add each :class:`~.kinematics.SpringDamperSpec`: spring + linear damper on its stroke.
 
     The spring is the tabulated curve ``<key>.spring`` (Hermite, :mod:`mp3_sim.spring`) when
@@ -49,7 +56,8 @@ def add_spring_dampers(system, reader, springs):
     return strokes
 
 
-def add_rider_inputs(system, coords, reader, rear_radius):
+def add_rider_inputs(system: System, coords: Coordinates, reader: ParamReader,
+                     rear_radius: ca.SX) -> ca.SX:
     """Steering torque (N m) on delta with the steering damper, drive force (N) at the rear.
 
     With a rider lean joint, the rider's lean torque (N m, between the upper body and the
@@ -72,7 +80,7 @@ def add_rider_inputs(system, coords, reader, rear_radius):
     return ca.vertcat(steering_torque, drive_force, lean_torque)
 
 
-def add_drag(system, reader, kin):
+def add_drag(system: System, reader: ParamReader, kin: Kinematics) -> None:
     """Aerodynamic drag along the heading at the centre of pressure (section ``aero``)."""
     if not reader.has('aero'):
         return
@@ -91,14 +99,18 @@ def add_drag(system, reader, kin):
 class TyreForces:
     """Result of :func:`add_tyre_forces`."""
 
-    penetrations: list = field(default_factory=list)  #: SX per wheel (m, > 0 pressed in)
-    slip_states: ca.SX = None      #: symbols [u, v] per wheel (m), empty for non-slip wheels
-    slip_rates: ca.SX = None       #: their derivatives (relaxation), same shape
-    loads: ca.SX = None            #: symbols of the rigid contacts' normal loads z (N)
-    outputs: dict = field(default_factory=dict)   #: '<label>.fx' ... -> SX
+    penetrations: list[ca.SX] = field(default_factory=list)  #: per wheel (m, > 0 pressed in)
+    #: symbols [u, v] per wheel (m), empty for non-slip wheels
+    slip_states: ca.SX = field(default_factory=lambda: ca.SX(0, 1))
+    #: their derivatives (relaxation), same shape
+    slip_rates: ca.SX = field(default_factory=lambda: ca.SX(0, 1))
+    #: symbols of the rigid contacts' normal loads z (N)
+    loads: ca.SX = field(default_factory=lambda: ca.SX(0, 1))
+    outputs: dict[str, ca.SX] = field(default_factory=dict)   #: '<label>.fx' ... -> SX
 
 
-def add_tyre_forces(system, reader, placed, tyres, rigid, noslip):
+def add_tyre_forces(system: System, reader: ParamReader, placed: list[PlacedBody],
+                    tyres: dict[str, Any], rigid: bool, noslip: bool) -> TyreForces:
     """Contact, slip and tyre forces of every wheel of ``placed``.
 
     Parameters
@@ -133,7 +145,7 @@ def add_tyre_forces(system, reader, placed, tyres, rigid, noslip):
             continue
         load = result.loads[i] if rigid else _radial_force(system, reader, item, contact)
         states = result.slip_states[2 * i:2 * i + 2]
-        slip_rates.append(_slip_forces(system, tyres[item.wheel.tyre], item, contact, load,
+        slip_rates.append(_slip_forces(system, tyres[_wheel(item).tyre], item, contact, load,
                                        states, result.outputs))
     result.slip_rates = ca.vertcat(*slip_rates) if slip_rates else ca.SX(0, 1)
     return result
@@ -150,8 +162,13 @@ class _Contact:
     speed: ca.SX          # forward speed of the wheel centre (m/s)
 
 
-def _contact(system, item):
-    wheel, body = item.wheel, item.body
+def _wheel(item: PlacedBody) -> WheelSpec:
+    assert item.wheel is not None, f'{item.body.name} is not a wheel'
+    return item.wheel
+
+
+def _contact(system: System, item: PlacedBody) -> _Contact:
+    wheel, body = _wheel(item), item.body
     axle = body.rot @ EY
     point, penetration, camber, (e_long, e_lat) = toroidal_contact(
         wheel.centre, axle, wheel.radius, wheel.crown_radius, ops_for(axle))
@@ -160,25 +177,27 @@ def _contact(system, item):
     return _Contact(point, penetration, camber, e_long, e_lat, slip_velocity, speed)
 
 
-def _no_slip_forces(system, reader, item, contact, outputs):
+def _no_slip_forces(system: System, reader: ParamReader, item: PlacedBody, contact: _Contact,
+                    outputs: dict[str, ca.SX]) -> None:
     """Non-slipping thin wheel: linear dampers on the contact's slip velocity (N s/m)."""
     gain = reader.params.add('noslip_gain', lambda vehicle, tyres: float(tyres['noslip_gain']))
     fx = -gain * ca.dot(contact.slip_velocity, contact.e_long)
     fy = -gain * ca.dot(contact.slip_velocity, contact.e_lat)
-    label = item.wheel.label
+    label = _wheel(item).label
     system.add_point_force(contact.slip_velocity, fx * contact.e_long + fy * contact.e_lat,
                            parts={f'tyre_longitudinal.{label}': fx * contact.e_long,
                                   f'tyre_lateral.{label}': fy * contact.e_lat})
     outputs[f'{label}.fx'], outputs[f'{label}.fy'] = fx, fy
 
 
-def _radial_force(system, reader, item, contact):
+def _radial_force(system: System, reader: ParamReader, item: PlacedBody,
+                  contact: _Contact) -> ca.SX:
     """Radial spring-damper of a compliant tyre; return its normal load (N).
 
     The load acts through the penetration's gradient (envelope theorem), so the radial
     spring is exactly conservative.
     """
-    which = item.wheel.tyre
+    which = _wheel(item).tyre
     stiffness = reader.tyre(which, 'radial_stiffness')
     damping = reader.tyre(which, 'radial_damping')
     pen = contact.penetration
@@ -186,18 +205,19 @@ def _radial_force(system, reader, item, contact):
     elastic = smooth_pos(stiffness * pen, CONTACT_EPS)
     load = smooth_pos(stiffness * pen + damping * rate, CONTACT_EPS)
     system.add_stroke_force(pen, spring=elastic, damper=load - elastic,
-                            tag=f'tyre_normal.{item.wheel.label}')
+                            tag=f'tyre_normal.{_wheel(item).label}')
     return load
 
 
-def _slip_forces(system, tyre, item, contact, load, states, outputs):
+def _slip_forces(system: System, tyre: TyreModel, item: PlacedBody, contact: _Contact,
+                 load: ca.SX, states: ca.SX, outputs: dict[str, ca.SX]) -> ca.SX:
     """Tyre forces and moments from the transient slips; return the slip-state rates."""
     vsx = ca.dot(contact.slip_velocity, contact.e_long)
     vsy = ca.dot(contact.slip_velocity, contact.e_lat)
     rates = tyre.slip_state_rhs(states, vsx, vsy, contact.speed, load, contact.camber)
     kappa, alpha = tyre.transient_slips(states, contact.speed, load, contact.camber)
     fx, fy, mz, mx, my = tyre.forces(load, kappa, alpha, contact.camber, contact.speed)
-    label = item.wheel.label
+    label = _wheel(item).label
     system.add_point_force(contact.slip_velocity, fx * contact.e_long + fy * contact.e_lat,
                            parts={f'tyre_longitudinal.{label}': fx * contact.e_long,
                                   f'tyre_lateral.{label}': fy * contact.e_lat})

@@ -9,11 +9,15 @@ frame); the bodies hang on frames by name (:mod:`.bodies`).
 """
 
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import casadi as ca
 
 from mp3_sim.multibody import rot_axis, rot_x, rot_y, rot_z
+
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_model.parameters import ParamReader
+    from mp3_sim.vehicle_params.vehicle import Vehicle
 
 NAMES_3W = ['x', 'y', 'psi', 'r2', 'phi', 'theta2', 'theta3', 'beta', 'delta',
             'theta11', 'theta12', 'chi2', 'chi11', 'chi12']
@@ -41,24 +45,24 @@ _PRINCIPAL = {'x': (EX, rot_x), 'y': (EY, rot_y), 'z': (EZ, rot_z)}
 class Coordinates:
     """The generalized coordinates of one architecture and variant."""
 
-    names: list          #: every coordinate of the architecture, paper order
-    full: list           #: the system's coordinates (free and dependent), order of ``q``
-    independent: list    #: ``full`` minus ``dependent``
-    dependent: list      #: solved from the rigid contacts (simplified variant), else []
+    names: list[str]     #: every coordinate of the architecture, paper order
+    full: list[str]      #: the system's coordinates (free and dependent), order of ``q``
+    independent: list[str]  #: ``full`` minus ``dependent``
+    dependent: list[str]  #: solved from the rigid contacts (simplified variant), else []
     q: ca.SX             #: SX column of the ``full`` coordinates (m, rad)
     qd: ca.SX            #: their rates
-    value: dict          #: name -> SX expression of every coordinate (locked ones: 0 or tied)
+    value: dict[str, ca.SX]  #: name -> SX of every coordinate (locked ones: 0 or tied)
 
-    def rate(self, name):
+    def rate(self, name: str) -> ca.SX:
         """Time derivative of coordinate ``name`` (SX; 0 for a locked one)."""
         return ca.jtimes(self.value[name], self.q, self.qd)
 
-    def free_rate(self, name):
+    def free_rate(self, name: str) -> ca.SX:
         """Rate symbol of a free coordinate (spin rates, inputs); 0 when it is not free."""
         return self.qd[self.full.index(name)] if name in self.full else ca.SX(0)
 
 
-def coordinate_set(vehicle, variant):
+def coordinate_set(vehicle: 'Vehicle', variant: str) -> Coordinates:
     """Return the :class:`Coordinates` of ``vehicle`` (a Vehicle) in ``variant``.
 
     Parameters
@@ -101,7 +105,7 @@ def coordinate_set(vehicle, variant):
                        q, qd, value)
 
 
-def declared_joints(vehicle):
+def declared_joints(vehicle: 'Vehicle') -> list[str]:
     """Return the compliance joints ``vehicle`` declares, chain order.
 
     A riderless vehicle (rider mass 0) has nothing to lean: its ``rider_lean`` is ignored.
@@ -122,16 +126,18 @@ class Frame(NamedTuple):
     origin: ca.SX       #: current ground position of ``origin_ref`` (3,), m
     origin_ref: ca.SX   #: a point of the frame in the reference configuration (3,), m
 
-    def point(self, p_ref):
+    def point(self, p_ref: ca.SX) -> ca.SX:
         """Ground position (3,) of the frame's point that sits at ``p_ref`` at reference."""
         return self.origin + self.rot @ (p_ref - self.origin_ref)
 
-    def translated(self, shift):
+    def translated(self, shift: ca.SX) -> 'Frame':
         """Return the frame moved by ``shift`` (3,): a prismatic joint or a parallelogram."""
         return self._replace(origin=self.origin + shift)
 
 
-def revolute(parent, axis, angle, rate, pivot_ref, orient=None, origin=None, rotation=None):
+def revolute(parent: Frame, axis: str | ca.SX | ca.DM, angle: ca.SX, rate: ca.SX,
+             pivot_ref: ca.SX, *, orient: Frame | None = None, origin: ca.SX | None = None,
+             rotation: ca.SX | None = None) -> Frame:
     """Child frame of a revolute joint.
 
     Parameters
@@ -157,12 +163,14 @@ def revolute(parent, axis, angle, rate, pivot_ref, orient=None, origin=None, rot
     Frame
     """
     orient = parent if orient is None else orient
+    unit: ca.SX | ca.DM
     if isinstance(axis, str):
-        axis, principal = _PRINCIPAL[axis]
+        unit, principal = _PRINCIPAL[axis]
         rotation = principal(angle) if rotation is None else rotation
-    elif rotation is None:
-        rotation = rot_axis(axis, angle)
-    return Frame(orient.rot @ rotation, orient.omega + rate * (orient.rot @ axis),
+    else:
+        unit = axis
+        rotation = rot_axis(axis, angle) if rotation is None else rotation
+    return Frame(orient.rot @ rotation, orient.omega + rate * (orient.rot @ unit),
                  parent.point(pivot_ref) if origin is None else origin, pivot_ref)
 
 
@@ -175,7 +183,7 @@ class WheelSpec:
     frame: str           #: frame name in :attr:`Kinematics.frames` (axle = its y axis)
     centre: ca.SX        #: wheel centre now (3,), m
     radius: ca.SX        #: unloaded radius (m)
-    crown_radius: object  #: toroid cross-section radius (m; 0 for thin rigid wheels)
+    crown_radius: ca.SX | float  #: toroid cross-section radius (m; 0 for thin rigid wheels)
     spin: str            #: spin coordinate (chi2, chi1, chi11, chi12)
 
 
@@ -191,17 +199,21 @@ class SpringDamperSpec:
 class Kinematics:
     """Result of :func:`vehicle_kinematics`: named frames, wheels and suspension strokes."""
 
-    frames: dict = field(default_factory=dict)       #: name -> Frame
-    wheels: list = field(default_factory=list)       #: WheelSpec, rear first
-    springs: list = field(default_factory=list)      #: SpringDamperSpec
-    frame_y: dict = field(default_factory=dict)      #: frame name -> lateral offset of its parts
-    steering_axis: ca.SX = None                      #: unit steering axis, main-body axes
+    frames: dict[str, Frame] = field(default_factory=dict)   #: name -> Frame
+    wheels: list[WheelSpec] = field(default_factory=list)    #: WheelSpec, rear first
+    springs: list[SpringDamperSpec] = field(default_factory=list)  #: SpringDamperSpec
+    #: frame name -> lateral offset of its parts (m)
+    frame_y: dict[str, ca.SX | float] = field(default_factory=dict)
+    #: unit steering axis, main-body axes (set by :func:`vehicle_kinematics`)
+    steering_axis: ca.SX = field(default_factory=lambda: ca.SX(0, 1))
     split_rider: bool = False                        #: the lean joint carries only the
     #: ``rider_lean.upper_body`` section (the rest of ``rider`` stays on the main body)
-    rear_radius: ca.SX = None                        #: rear wheel radius R2 (m)
+    #: rear wheel radius R2 (m; set by :func:`vehicle_kinematics`)
+    rear_radius: ca.SX = field(default_factory=lambda: ca.SX(0, 1))
 
 
-def wheel_radii(reader, tyre, rigid):
+def wheel_radii(reader: 'ParamReader', tyre: str,
+                rigid: bool) -> tuple[ca.SX, ca.SX | float]:
     """Return (unloaded radius, crown radius) symbols of the ``'rear'``/``'front'`` wheel.
 
     The vehicle file's wheel radius (its geometry is built around it) wins over the tyre
@@ -212,7 +224,8 @@ def wheel_radii(reader, tyre, rigid):
     return radius, (0 if rigid else reader.tyre(tyre, 'crown_radius'))
 
 
-def vehicle_kinematics(vehicle, coords, reader, rigid):
+def vehicle_kinematics(vehicle: 'Vehicle', coords: Coordinates, reader: 'ParamReader',
+                       rigid: bool) -> Kinematics:
     """Build every frame of the chain (module docstring of :mod:`mp3_sim.vehicle_model`).
 
     Parameters
@@ -258,7 +271,8 @@ def vehicle_kinematics(vehicle, coords, reader, rigid):
     return kin
 
 
-def _rear_chain(kin, coords, reader, rear_radius, rear_crown):
+def _rear_chain(kin: Kinematics, coords: Coordinates, reader: 'ParamReader', rear_radius: ca.SX,
+                rear_crown: ca.SX | float) -> None:
     """F2 (yaw, roll) at the rear contact, rear wheel centre, rear unit, main body."""
     value = coords.value
     f2 = rot_z(value['psi']) @ rot_x(value['phi'])
@@ -281,7 +295,8 @@ def _rear_chain(kin, coords, reader, rear_radius, rear_crown):
                                 'chi2'))
 
 
-def _compliance_joints(kin, coords, reader, caster):
+def _compliance_joints(kin: Kinematics, coords: Coordinates, reader: 'ParamReader',
+                       caster: ca.SX) -> None:
     """Frames ``head`` (steering head) and ``rider_upper``, twisted when the file says so.
 
     Without the joints both are the main body. Each declared joint is a revolute with a linear
@@ -313,7 +328,7 @@ def _compliance_joints(kin, coords, reader, caster):
             kin.springs.append(SpringDamperSpec(joint, coords.value[joint]))
 
 
-def _rear_spring(kin, reader):
+def _rear_spring(kin: Kinematics, reader: 'ParamReader') -> SpringDamperSpec:
     """Rear spring-damper between the rear unit and the main body (stroke + = compression)."""
     unit_ref = reader.point('rear_suspension.unit_point')
     body_ref = reader.point('rear_suspension.body_point')
@@ -327,21 +342,22 @@ class FrontWheel(NamedTuple):
 
     wheelbase: ca.SX     #: x of the front wheel centres in the reference configuration (m)
     radius: ca.SX        #: unloaded radius (m)
-    crown_radius: object  #: toroid cross-section radius (m; 0 when rigid)
+    crown_radius: ca.SX | float  #: toroid cross-section radius (m; 0 when rigid)
 
 
 class FrontSpec(NamedTuple):
     """One front assembly: side label, lateral offsets and its coordinates."""
 
     side: str            #: 'front' (two-wheeler), 'left', 'right'
-    y_tube: object       #: lateral offset of the steering tube axis (m)
-    y_wheel: object      #: lateral offset of the wheel plane (m)
-    tube_shift: object   #: translation of the tube by the four-link (3,), None for 0
+    y_tube: ca.SX | float  #: lateral offset of the steering tube axis (m)
+    y_wheel: ca.SX | float  #: lateral offset of the wheel plane (m)
+    tube_shift: ca.SX | None  #: translation of the tube by the four-link (3,), None for 0
     lever: str           #: suspension coordinate (theta1, z1, theta11, theta12)
     spin: str            #: wheel spin coordinate
 
 
-def _four_link(kin, coords, reader, caster, wheel, rigid):
+def _four_link(kin: Kinematics, coords: Coordinates, reader: 'ParamReader', caster: ca.SX,
+               wheel: FrontWheel, rigid: bool) -> None:
     """Parallelogram arms (angle beta) carrying two tubes parallel to the steering head."""
     body = kin.frames['head']
     arm_axis = ca.vertcat(ca.cos(caster), 0, ca.sin(caster))   # normal to the head
@@ -365,7 +381,7 @@ def _four_link(kin, coords, reader, caster, wheel, rigid):
         _front_assembly(kin, reader.vehicle, coords, reader, front, wheel, rigid)
 
 
-def _steered_frame(kin, front):
+def _steered_frame(kin: Kinematics, front: FrontSpec) -> Frame:
     """Return the frame of one assembly's steered parts: steering about its own tube axis.
 
     The tube axis is parallel to the central axis at lateral offset ``y_tube``: steering
@@ -378,7 +394,9 @@ def _steered_frame(kin, front):
                  steer.origin_ref + offset)
 
 
-def _front_assembly(kin, vehicle, coords, reader, front, wheel_geometry, rigid):
+def _front_assembly(kin: Kinematics, vehicle: 'Vehicle', coords: Coordinates,
+                    reader: 'ParamReader', front: FrontSpec, wheel_geometry: FrontWheel,
+                    rigid: bool) -> None:
     """Steered parts, suspension (lever, telescopic or none) and wheel of one assembly."""
     centre_ref = ca.vertcat(wheel_geometry.wheelbase, front.y_wheel, wheel_geometry.radius)
     steered = _steered_frame(kin, front)

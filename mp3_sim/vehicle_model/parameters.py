@@ -8,28 +8,37 @@ with a getter that reads its number from a :class:`~mp3_sim.vehicle_params.Vehic
 """
 
 import copy
-from typing import NamedTuple
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import casadi as ca
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_sim.dotted import require
 from mp3_sim.multibody import inertia_tensor
 from mp3_sim.spring import pchip_slopes
 from mp3_sim.vehicle_model.structure import SYMBOLIC_TYRES
 
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_params.vehicle import Vehicle
+
+#: A parameter's getter: ``(vehicle, tyres) -> value``, tyres as
+#: :func:`mp3_sim.tyre_adapter.load_vehicle_tyres` gives them.
+Getter = Callable[['Vehicle', dict[str, Any]], float]
+
 
 class Params:
     """Symbolic parameter vector: each entry is named, and read from a Vehicle by a getter."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         """Start an empty vector."""
-        self.names = []
-        self.syms = []
-        self.getters = []
-        self._by_name = {}      # one symbol per name, however often it is read
+        self.names: list[str] = []
+        self.syms: list[ca.SX] = []
+        self.getters: list[Getter] = []
+        self._by_name: dict[str, ca.SX] = {}   # one symbol per name, however often it is read
 
-    def add(self, name, getter):
+    def add(self, name: str, getter: Getter) -> ca.SX:
         """Register parameter ``name`` read by ``getter(vehicle, tyres)``; return its symbol.
 
         A name registered before returns its first symbol (the same value read twice).
@@ -42,24 +51,24 @@ class Params:
         self.getters.append(getter)
         return symbol
 
-    def key(self, key, default=None, index=None):
+    def key(self, key: str, default: float | None = None, index: int | None = None) -> ca.SX:
         """Register the vehicle-file value at dotted ``key`` (element ``index`` of a list).
 
         A missing key reads as ``default`` when one is given, else it is an InputError.
         """
         name = key if index is None else f'{key}[{index}]'
 
-        def get(vehicle, tyres):
+        def get(vehicle: 'Vehicle', tyres: dict[str, Any]) -> float:
             value = (vehicle.get(key, default) if default is not None
                      else require(vehicle.data, key, vehicle.path))
             return float(value if index is None else value[index])
         return self.add(name, get)
 
-    def vector(self):
+    def vector(self) -> ca.SX:
         """All symbols as one SX column."""
         return ca.vertcat(*self.syms) if self.syms else ca.SX(0, 1)
 
-    def values(self, vehicle, tyres):
+    def values(self, vehicle: 'Vehicle', tyres: dict[str, Any]) -> NDArray[np.float64]:
         """Numeric parameter vector for ``vehicle`` (same structure as when built)."""
         return np.array([get(vehicle, tyres) for get in self.getters], float)
 
@@ -68,16 +77,16 @@ class BodySection(NamedTuple):
     """Mass data of one body section of the vehicle file, as parameter symbols."""
 
     mass: ca.SX        #: kg
-    com: ca.SX         #: mass centre, reference configuration (3,), m; None if not given
+    com: ca.SX | None  #: mass centre, reference configuration (3,), m; None if not given
     inertia: ca.SX     #: 3x3 tensor about the mass centre, vehicle axes, kg m^2
 
 
 class SpringTable(NamedTuple):
     """A tabulated spring as parameter symbols (one per table entry)."""
 
-    stroke: list       #: node strokes (m)
-    force: list        #: node forces (N)
-    slope: list        #: PCHIP node slopes dF/ds (N/m), read from the same table
+    stroke: list[ca.SX]  #: node strokes (m)
+    force: list[ca.SX]   #: node forces (N)
+    slope: list[ca.SX]   #: PCHIP node slopes dF/ds (N/m), read from the same table
 
 
 class ParamReader:
@@ -90,26 +99,27 @@ class ParamReader:
         later by :meth:`Params.values`, so an override never changes the structure.
     """
 
-    def __init__(self, vehicle):
+    def __init__(self, vehicle: 'Vehicle') -> None:
         """Read from ``vehicle`` into a new :class:`Params`."""
         self.vehicle = vehicle
         self.params = Params()
 
-    def has(self, key):
+    def has(self, key: str) -> bool:
         """Tell whether the vehicle file has the dotted ``key``."""
         return self.vehicle.has(key)
 
-    def scalar(self, key, default=None):
+    def scalar(self, key: str, default: float | None = None) -> ca.SX:
         """Return the symbol of a number; ``default`` (a constant entry) when the key is absent."""
         if default is not None and not self.has(key):
-            return self.params.add(key, lambda vehicle, tyres, value=default: float(value))
+            constant = float(default)
+            return self.params.add(key, lambda vehicle, tyres: constant)
         return self.params.key(key)
 
-    def point(self, key, y=0.0):
+    def point(self, key: str, y: float | ca.SX = 0.0) -> ca.SX:
         """Return a symmetry-plane point ``[x, z]`` of the file as an SX 3-vector (x, y, z)."""
         return ca.vertcat(self.params.key(key, index=0), y, self.params.key(key, index=1))
 
-    def inertia(self, key):
+    def inertia(self, key: str) -> ca.SX:
         """Return the inertia tensor ``{ixx, iyy, izz, ixz}`` at ``key`` (3x3 SX, kg m^2)."""
         ixx = self.params.key(f'{key}.ixx')
         iyy = self.params.key(f'{key}.iyy')
@@ -117,7 +127,7 @@ class ParamReader:
         ixz = self.params.key(f'{key}.ixz', default=0.0)
         return inertia_tensor(ixx, iyy, izz, ixz)
 
-    def wheel(self, key):
+    def wheel(self, key: str) -> tuple[ca.SX | float, ca.SX | float, ca.SX]:
         """Return ``(mass, ixx, iyy)`` of wheel ``key``; a spin-only wheel has mass, ixx 0.
 
         A spin-only wheel (``spin_inertia``, config/vehicles/SCHEMA.md) has its mass and
@@ -128,7 +138,8 @@ class ParamReader:
         return (self.params.key(f'{key}.mass'), self.params.key(f'{key}.ixx'),
                 self.params.key(f'{key}.iyy'))
 
-    def section(self, key, y=0.0, com_key='com'):
+    def section(self, key: str, y: float | ca.SX = 0.0,
+                com_key: str = 'com') -> BodySection | None:
         """Return the :class:`BodySection` at ``key`` (mass centre at lateral ``y``), or None."""
         if not self.has(key):
             return None
@@ -136,7 +147,8 @@ class ParamReader:
         com = self.point(f'{key}.{com_key}', y) if self.has(f'{key}.{com_key}') else None
         return BodySection(mass, com, self.inertia(f'{key}.inertia'))
 
-    def upper_body(self, rider, key, y=0.0):
+    def upper_body(self, rider: BodySection, key: str,
+                   y: float | ca.SX = 0.0) -> BodySection | None:
         """Return the :class:`BodySection` of the rider's leaning part at ``key``.
 
         Either given outright (``mass``, ``com``, ``inertia``) or as shares of ``rider`` (a
@@ -152,6 +164,7 @@ class ParamReader:
             return self.section(key, y)
         share = self.params.key(f'{key}.mass_share')
         inertia = rider.inertia
+        assert rider.com is not None, f'{key}: the rider section has no mass centre'
         gyration = ca.sqrt((inertia[0, 0] + inertia[1, 1] + inertia[2, 2]) / rider.mass)
         offset = self.point(f'{key}.com_offset')
         d = gyration * ca.vertcat(offset[0], 0, offset[2])
@@ -159,7 +172,7 @@ class ParamReader:
         k = self.params.key(f'{key}.inertia_share')
         return BodySection(share * rider.mass, rider.com + d, k * (inertia - parallel))
 
-    def symbolic_tyre(self, which, tyre):
+    def symbolic_tyre(self, which: str, tyre: Any) -> Any:
         """Return ``tyre`` with its coefficients as parameter symbols (same formulas).
 
         A copy of an MF-MC or linear tyre (:data:`.structure.SYMBOLIC_TYRES`) whose coefficient
@@ -172,7 +185,7 @@ class ParamReader:
             return tyre
         symbolic = copy.copy(tyre)
 
-        def getter(key):
+        def getter(key: str) -> Getter:
             return lambda vehicle, tyres: float(getattr(tyres[which], table)[key])
         setattr(symbolic, table, {
             key: (self.params.add(f'tyre_{which}.file.{key}', getter(key))
@@ -181,19 +194,19 @@ class ParamReader:
         symbolic.fz_nominal = self.tyre(which, 'fz_nominal')
         return symbolic
 
-    def tyre(self, which, attr):
+    def tyre(self, which: str, attr: str) -> ca.SX:
         """Return the symbol of tyre attribute ``attr`` of the ``'rear'``/``'front'`` tyre."""
         return self.params.add(f'tyre_{which}.{attr}',
                                lambda vehicle, tyres: float(getattr(tyres[which], attr)))
 
-    def spring_table(self, key):
+    def spring_table(self, key: str) -> SpringTable:
         """Return the :class:`SpringTable` at ``key`` (``stroke``/``force`` lists)."""
         count = len(self.vehicle.get(f'{key}.stroke'))
         stroke = [self.params.key(f'{key}.stroke', index=i) for i in range(count)]
         force = [self.params.key(f'{key}.force', index=i) for i in range(count)]
 
-        def slope_getter(i):
-            def get(vehicle, tyres):
+        def slope_getter(i: int) -> Getter:
+            def get(vehicle: 'Vehicle', tyres: dict[str, Any]) -> float:
                 return float(pchip_slopes(vehicle.get(f'{key}.stroke'),
                                           vehicle.get(f'{key}.force'))[i])
             return get

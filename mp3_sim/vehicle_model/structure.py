@@ -21,12 +21,16 @@ functions.
 
 import hashlib
 import json
+from typing import TYPE_CHECKING, Any
 
 from mp3_sim.tyre.linear import LinearTyre
 from mp3_sim.tyre.mfmc import MFMCTyre
 
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_params.vehicle import Vehicle
+
 #: Tyre classes whose coefficients enter the model as parameters -> the attribute holding them.
-SYMBOLIC_TYRES = {MFMCTyre: 'p', LinearTyre: 'params'}
+SYMBOLIC_TYRES: dict[type, str] = {MFMCTyre: 'p', LinearTyre: 'params'}
 #: Vehicle-data keys that only carry numbers already applied elsewhere (tyre overrides enter
 #: through the tyre; a spring table's rate scale through its forces).
 NUMBERS_ONLY = ('tyre_overrides', 'force_rate_scale')
@@ -35,7 +39,7 @@ NUMBERS_ONLY = ('tyre_overrides', 'force_rate_scale')
 STRUCTURAL_SIGNS = ('rider.mass',)
 
 
-def _leaf(value):
+def _leaf(value: object) -> Any:
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return value
     if isinstance(value, (int, float)):
@@ -47,7 +51,7 @@ def _leaf(value):
     return type(value).__name__
 
 
-def tyre_structure(tyre):
+def tyre_structure(tyre: object) -> Any:
     """Return the structure part of one tyre (JSON-ready): kind, mounting, settings.
 
     Coefficients of a :data:`SYMBOLIC_TYRES` tyre appear by name only; any other tyre object
@@ -70,7 +74,7 @@ def tyre_structure(tyre):
     return head + [settings, extra]
 
 
-def structure_key(vehicle, variant, tyres) -> str:
+def structure_key(vehicle: 'Vehicle', variant: str, tyres: dict[str, Any]) -> str:
     """Hex digest naming the model structure of ``vehicle`` in ``variant`` with ``tyres``.
 
     Parameters
