@@ -19,17 +19,36 @@ high``; a malformed, inverted or violated range is an :class:`InputError` of one
 the file and the key.
 """
 
-import collections
 import math
+from collections.abc import Callable, Iterator, Mapping
+from typing import Any, NamedTuple
 
 from mp3_sim.errors import InputError
 
-#: One ranged scalar: dotted key, nominal value, plausible interval, SI unit, source text.
-ParameterRange = collections.namedtuple('ParameterRange', 'key nominal low high unit source')
 
-#: One listed parameter (ranged or not): ``low``/``high`` are None when it has no range;
-#: ``value`` is a float, or a list of floats for a table column.
-Parameter = collections.namedtuple('Parameter', 'key value unit low high source')
+class ParameterRange(NamedTuple):
+    """One ranged scalar: dotted key, nominal value, plausible interval, SI unit, source text."""
+
+    key: str
+    nominal: float
+    low: float
+    high: float
+    unit: str
+    source: str
+
+
+class Parameter(NamedTuple):
+    """One listed parameter (ranged or not); ``low``/``high`` are None when it has no range.
+
+    ``value`` is a float, or a list of floats for a table column.
+    """
+
+    key: str
+    value: float | list[float]
+    unit: str
+    low: float | None
+    high: float | None
+    source: str
 
 #: Names of the components of a point ``[x, z]``.
 POINT_AXES = ('x', 'z')
@@ -56,7 +75,7 @@ _TYRE_UNITS = {
 }
 
 
-def vehicle_unit(key):
+def vehicle_unit(key: str) -> str:
     """Return the SI unit of a vehicle key (``main_body.com.x`` -> ``m``)."""
     parts = key.split('.')
     last = parts[-1]
@@ -74,16 +93,16 @@ def vehicle_unit(key):
     return 'm'     # lengths: points, radii, wheelbase, track, trail, tube_offset
 
 
-def tyre_unit(section, coefficient):
+def tyre_unit(section: str, coefficient: str) -> str:
     """Return the SI unit of a tyre coefficient (``-`` for the Magic Formula's shape factors)."""
     return _TYRE_UNITS.get(coefficient, '-')
 
 
-def _pair(rng, key, path):
+def _pair(rng: object, key: str, path: str) -> tuple[float, float]:
     ok = (isinstance(rng, (list, tuple)) and len(rng) == 2
           and all(isinstance(x, (int, float)) and not isinstance(x, bool)
                   and math.isfinite(x) for x in rng))
-    if not ok:
+    if not ok or not isinstance(rng, (list, tuple)):
         raise InputError(f'{key}: range must be [low, high] (two finite numbers), got {rng!r}',
                          where=path)
     lo, hi = float(rng[0]), float(rng[1])
@@ -92,7 +111,7 @@ def _pair(rng, key, path):
     return lo, hi
 
 
-def check_range(key, nominal, rng, path):
+def check_range(key: str, nominal: float, rng: object, path: str) -> tuple[float, float]:
     """Return ``(low, high)`` of a scalar's range; InputError if malformed or violated."""
     lo, hi = _pair(rng, key, path)
     tol = _REL_TOL * max(1.0, abs(lo), abs(hi))
@@ -101,7 +120,7 @@ def check_range(key, nominal, rng, path):
     return lo, hi
 
 
-def _split_range(key, value, rng, path):
+def _split_range(key: str, value: Any, rng: Any, path: str) -> Iterator[tuple[str, Any, Any]]:
     """Yield ``(scalar key, nominal, range pair)`` for a value of any shape and its range."""
     if isinstance(value, dict):
         if not isinstance(rng, dict) or set(rng) != set(value):
@@ -127,7 +146,7 @@ def _split_range(key, value, rng, path):
         yield key, value, rng
 
 
-def _walk(node, key):
+def _walk(node: object, key: str) -> Iterator[tuple[str, dict[str, Any]]]:
     """Yield ``(dotted key, {value, range?, source?} node)`` for every leaf of a raw tree."""
     if isinstance(node, dict):
         if 'value' in node:
@@ -137,7 +156,9 @@ def _walk(node, key):
             yield from _walk(v, f'{key}.{k}' if key else str(k))
 
 
-def file_ranges(raw, path, unit_of=vehicle_unit, prefix='', default_source=None):
+def file_ranges(raw: Mapping[str, Any], path: str, *,
+                unit_of: Callable[[str], str] = vehicle_unit, prefix: str = '',
+                default_source: Callable[[str], object] | None = None) -> list[ParameterRange]:
     """Return the :class:`ParameterRange` list of a raw (uncollapsed) YAML tree.
 
     ``raw``: the parsed file; ``path``: for messages; ``unit_of(key)`` gives the unit;
@@ -162,7 +183,8 @@ def file_ranges(raw, path, unit_of=vehicle_unit, prefix='', default_source=None)
     return out
 
 
-def section_file_ranges(raw, path, prefix=''):
+def section_file_ranges(raw: Mapping[str, Any], path: str,
+                        prefix: str = '') -> list[ParameterRange]:
     """Return the :class:`ParameterRange` list of a sectioned tyre file (MF-MC YAML).
 
     Keys are ``prefix + '<section>.<coefficient>'``; a coefficient without its own source
@@ -170,7 +192,7 @@ def section_file_ranges(raw, path, prefix=''):
     """
     sections = {k: v for k, v in raw.items() if isinstance(v, dict)}
 
-    def section_source(key):
+    def section_source(key: str) -> object:
         return sections[key.split('.')[0]].get('source')
 
     return file_ranges(sections, path, unit_of=lambda k: tyre_unit(*k.split('.', 1)),

@@ -9,7 +9,12 @@ tyre file per wheel, resolved once by the vehicle loader (``Vehicle.tyres``,
 contact geometry is :func:`mp3_sim.tyre.toroidal_contact`.
 """
 
+from typing import TYPE_CHECKING, Any
+
 from mp3_sim.errors import InputError
+
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_params.vehicle import Vehicle
 
 # Default gain of the non-slip dampers (N s/m): the Meijaard eigenvalues are reached with an
 # error O(1/gain) (docs/numerics.md): measured max |dlambda| 5.6e-3, 5.6e-4, 5.5e-5 at gains
@@ -22,12 +27,12 @@ class NoSlipWheel:
 
     crown_radius = 0.0
 
-    def __init__(self, radius):
+    def __init__(self, radius: float) -> None:
         """Wheel of ``radius`` (m)."""
         self.unloaded_radius = float(radius)
 
 
-def load_vehicle_tyres(vehicle):
+def load_vehicle_tyres(vehicle: 'Vehicle') -> dict[str, Any]:
     """Return the tyre models of a loaded Vehicle.
 
     Parameters

@@ -18,7 +18,7 @@ from typing import Any
 from collections.abc import Mapping
 
 from mp3_sim.errors import InputError
-from mp3_sim.parameter_ranges import file_ranges, section_file_ranges
+from mp3_sim.parameter_ranges import ParameterRange, file_ranges, section_file_ranges
 from mp3_sim.parameter_ranges import tyre_unit as parameter_tyre_unit
 from mp3_sim.tyre import (MagicFormulaTyre, MFMCTyre, TyreModel, load_tyre, resolve_tyre_path,
                           tyre_kind)
@@ -116,7 +116,7 @@ def _raw(path: str) -> Any:
     return load_yaml_file(path)
 
 
-def tyre_ranges(name: str, prefix: str = '') -> list[Any]:
+def tyre_ranges(name: str, prefix: str = '') -> list[ParameterRange]:
     """Return the :class:`ParameterRange` list of a tyre file (``[]`` for ``.tir`` files).
 
     Keys are ``prefix + <file key>``. A coefficient without its own source takes its section's

@@ -3,6 +3,7 @@
 """Find and load vehicle files: shipped names or paths, our schema or the Meijaard format."""
 
 import os
+from collections.abc import Mapping
 
 from mp3_sim.errors import InputError
 from mp3_sim.paths import config_dir
@@ -15,7 +16,7 @@ from mp3_sim.vehicle_params.vehicle import Vehicle
 ARCHITECTURES = ('three_wheeler', 'two_wheeler', 'whipple')
 
 
-def vehicle_names():
+def vehicle_names() -> list[str]:
     """Return the names of the shipped vehicles (``config/vehicles/*.yaml``)."""
     folder = os.path.join(config_dir(), 'vehicles')
     if not os.path.isdir(folder):
@@ -23,7 +24,7 @@ def vehicle_names():
     return sorted(f[:-5] for f in os.listdir(folder) if f.endswith('.yaml'))
 
 
-def resolve_vehicle_path(name_or_path):
+def resolve_vehicle_path(name_or_path: str | os.PathLike[str]) -> str:
     """Map a bare vehicle name (``mp3``) or a file path to an existing file path."""
     text = os.fspath(name_or_path)
     is_path = (os.sep in text or '/' in text or text.endswith(('.yaml', '.yml'))
@@ -39,7 +40,9 @@ def resolve_vehicle_path(name_or_path):
     return path
 
 
-def load_vehicle(name_or_path, overrides=None):
+def load_vehicle(name_or_path: str | os.PathLike[str],
+                 overrides: Mapping[str, object] | list[str] | tuple[str, ...] | None = None
+                 ) -> Vehicle:
     """Load, convert and validate a vehicle file; apply ``overrides``; return a Vehicle.
 
     ``name_or_path``: a shipped vehicle's name (``'mp3'`` -> ``config/vehicles/mp3.yaml``) or

@@ -14,6 +14,9 @@ Tyre overrides are kept in the vehicle data as ``data[<wheel>]['tyre_overrides']
 and applied when the model loads the tyre (:func:`mp3_sim.tyre.overrides.load_tyre_with`).
 """
 
+from collections.abc import Iterator, Mapping
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from mp3_sim.dotted import assign, lookup
@@ -24,6 +27,9 @@ from mp3_sim.tyre import resolve_tyre_path
 from mp3_sim.tyre.overrides import (check_tyre_override, raw_yaml, tyre_coefficients,
                                     tyre_ranges, tyre_sources, tyre_unit)
 
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_params.vehicle import Vehicle
+
 #: Key under a wheel holding its tyre-coefficient overrides ``{file key: value}``.
 TYRE_OVERRIDES = 'tyre_overrides'
 #: Wheels without a tyre file.
@@ -32,7 +38,7 @@ NO_TYRE = ('noslip',)
 RATE_STORE = 'force_rate_scale'
 
 
-def split_tyre_key(dotted):
+def split_tyre_key(dotted: str) -> tuple[str, str] | None:
     """Return ``(wheel, file key)`` of a ``<wheel>.tyre.<file key>`` key, else None."""
     wheel, _, rest = dotted.partition('.tyre.')
     if wheel in WHEELS and rest:
@@ -40,13 +46,13 @@ def split_tyre_key(dotted):
     return None
 
 
-def tyre_name(data, wheel):
+def tyre_name(data: Mapping[str, Any], wheel: str) -> str | None:
     """Return the tyre file name of ``wheel`` (None if it has no tyre file)."""
     name = data.get(wheel, {}).get('tyre') if isinstance(data.get(wheel), dict) else None
     return None if name is None or name in NO_TYRE else name
 
 
-def override_current(data, dotted):
+def override_current(data: dict[str, Any], dotted: str) -> tuple[str, Any]:
     """Return ``(kind, current value)`` of a range key that is not a plain leaf of ``data``.
 
     ``kind`` is ``'tyre'``, ``'rate'`` (a table's rate scale, current value 1) or ``'point'``.
@@ -74,11 +80,17 @@ def override_current(data, dotted):
     raise KeyError(dotted)
 
 
-def apply_override(data, sources, dotted, kind, new, note):
+def apply_override(data: dict[str, Any], sources: dict[str, Any], dotted: str, kind: str,
+                   new: Any, note: object) -> None:
     """Write ``new`` (a float) for a key of :func:`override_current`'s ``kind`` into the trees."""
     if kind == 'tyre':
-        wheel, key = split_tyre_key(dotted)
-        new = check_tyre_override(tyre_name(data, wheel), key, new)
+        tyre_key, name = split_tyre_key(dotted), None
+        if tyre_key is not None:
+            name = tyre_name(data, tyre_key[0])
+        if tyre_key is None or name is None:   # override_current gave 'tyre': cannot happen
+            raise KeyError(dotted)
+        wheel, key = tyre_key
+        new = check_tyre_override(name, key, new)
         for tree, value in ((data, new), (sources, note)):
             tree[wheel].setdefault(TYRE_OVERRIDES, {})[key] = value
         return
@@ -100,11 +112,11 @@ def apply_override(data, sources, dotted, kind, new, note):
     lookup(sources, parent.rsplit('.', 1)[0])[RATE_STORE] = note
 
 
-def _raw_file(vehicle):
+def _raw_file(vehicle: 'Vehicle') -> dict[str, Any]:
     return raw_yaml(vehicle.path)
 
 
-def check_file_ranges(raw, data, path):
+def check_file_ranges(raw: Mapping[str, Any], data: Mapping[str, Any], path: str) -> None:
     """Refuse a bad range in a vehicle file or in the tyre files it names (InputError).
 
     ``raw`` is the parsed file, ``data`` its collapsed tree. A nominal outside its range, an
@@ -117,7 +129,7 @@ def check_file_ranges(raw, data, path):
             tyre_ranges(name)
 
 
-def vehicle_parameter_ranges(vehicle):
+def vehicle_parameter_ranges(vehicle: 'Vehicle') -> list[ParameterRange]:
     """Return one :class:`ParameterRange` per ranged scalar of the vehicle and its tyres.
 
     ``nominal`` is the vehicle's current value (the file's, unless overridden); ``low`` and
@@ -135,7 +147,7 @@ def vehicle_parameter_ranges(vehicle):
     return out
 
 
-def current_value(vehicle, key):
+def current_value(vehicle: 'Vehicle', key: str) -> float:
     """Return the current value of any range key of ``vehicle`` (float)."""
     try:
         return float(lookup(vehicle.data, key))
@@ -143,7 +155,7 @@ def current_value(vehicle, key):
         return float(override_current(vehicle.data, key)[1])
 
 
-def vehicle_parameters(vehicle):
+def vehicle_parameters(vehicle: 'Vehicle') -> list[Parameter]:
     """Return a :class:`Parameter` for every numeric parameter of the vehicle and its tyres.
 
     Scalars and inertia components one row each, points one row per component, spring-table
@@ -169,7 +181,8 @@ def vehicle_parameters(vehicle):
     return rows
 
 
-def _tyre_rows(wheel_data, wheel, name, ranges):
+def _tyre_rows(wheel_data: Mapping[str, Any], wheel: str, name: str,
+               ranges: Mapping[str, ParameterRange]) -> list[Parameter]:
     done = wheel_data.get(TYRE_OVERRIDES, {})
     srcs = tyre_sources(name)
     path = resolve_tyre_path(name)
@@ -180,18 +193,20 @@ def _tyre_rows(wheel_data, wheel, name, ranges):
             for key, value in tyre_coefficients(name).items()]
 
 
-def _row(key, value, unit, source, ranges):
+def _row(key: str, value: float | list[float], unit: str, source: str,
+         ranges: Mapping[str, ParameterRange]) -> Parameter:
     r = ranges.get(key)
     if r is not None:
         return Parameter(key, value, r.unit, r.low, r.high, r.source)
     return Parameter(key, value, unit, None, None, source or '')
 
 
-def _is_point(key, value):
+def _is_point(key: str, value: list[float]) -> bool:
     return len(value) == len(POINT_AXES) and not key.rsplit('.', 1)[0].endswith('spring')
 
 
-def _numeric_leaves(tree, prefix=''):
+def _numeric_leaves(tree: Mapping[str, Any],
+                    prefix: str = '') -> Iterator[tuple[str, float | list[float]]]:
     for k, v in tree.items():
         key = f'{prefix}.{k}' if prefix else str(k)
         if k in (TYRE_OVERRIDES, RATE_STORE):
@@ -204,7 +219,7 @@ def _numeric_leaves(tree, prefix=''):
             yield key, [float(x) for x in v]
 
 
-def _source(sources, key):
+def _source(sources: Mapping[str, Any], key: str) -> str:
     try:
         s = lookup(sources, key)
     except KeyError:
