@@ -35,7 +35,7 @@ class SequenceLossCounter:
 
     def __init__(self) -> None:
         """Start with no publisher seen."""
-        self._last: list = []        # the last number of each stream, sorted
+        self._last: list[int] = []   # the last number of each stream, sorted
         self.lost = 0
 
     def add(self, number: int | None,
@@ -55,9 +55,10 @@ class SequenceLossCounter:
         number = int(number)
         k = bisect.bisect_left(self._last, number) - 1     # largest last number < number
         gap = number - self._last[k] - 1 if k >= 0 else 0
-        if gap > 0 and callable(publishers):
-            publishers = publishers()
-        if k < 0 or (gap > 0 and len(self._last) < publishers):
+        count = 0      # publishers now: asked for only when the number does not follow on
+        if gap > 0:
+            count = publishers() if callable(publishers) else publishers
+        if k < 0 or (gap > 0 and len(self._last) < count):
             bisect.insort(self._last, number)             # a new publisher stream
             return 0
         del self._last[k]

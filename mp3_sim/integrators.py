@@ -21,11 +21,20 @@ RK4 at 1 ms is stable for |lambda dt| < 2.8: realistic tyres (radial modes ~ 100
 relaxation ~ V/sigma) are well inside at road speeds (docs/numerics.md).
 """
 
+from typing import TYPE_CHECKING, Any, Protocol
+
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 
 from mp3_sim.codegen import compile_functions
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+
+#: A float array (states, inputs, residuals).
+FloatArray = NDArray[np.float64]
 
 SPIN_PREFIX = 'chi'
 # The loop's C is small (it calls f): -O3 and this CPU's instruction set cost seconds of
@@ -34,10 +43,21 @@ SPIN_PREFIX = 'chi'
 LOOP_FLAGS = ('-O3', '-march=native', '-fPIC', '-shared', '-fno-math-errno')
 
 
+class Integrator(Protocol):
+    """What :class:`mp3_sim.stepper.Stepper` needs of an integration method."""
+
+    chunk: int     #: steps per :meth:`run_chunk`
+
+    def run_chunk(self, augmented: ArrayLike, u_steps: ArrayLike, dt: float,
+                  diss: float = 1.0) -> tuple[FloatArray, FloatArray]:
+        """Advance ``chunk`` steps: (states (size x chunk), contact residuals (chunk,))."""
+        ...
+
+
 class Layout:
     """Where things sit in the augmented state X of a model."""
 
-    def __init__(self, model):
+    def __init__(self, model: 'Model') -> None:
         """Derive the layout from the model's state names."""
         self.model = model
         w = model.definition.w_names
@@ -48,23 +68,23 @@ class Layout:
         self.nz = model.nz
         self.size = self.npose + self.nx + self.nz
 
-    def split(self, augmented):
-        """(pose, x_model, z) views of an augmented state vector."""
+    def split(self, augmented: Any) -> tuple[Any, Any, Any]:
+        """(pose, x_model, z) views of an augmented state vector (NumPy or CasADi)."""
         a, b = self.npose, self.npose + self.nx
         return augmented[:a], augmented[a:b], augmented[b:]
 
-    def pack(self, pose, x, z):
+    def pack(self, pose: ArrayLike, x: ArrayLike, z: ArrayLike) -> FloatArray:
         """Augmented state from its parts (numpy)."""
         return np.concatenate([np.asarray(pose, float), np.asarray(x, float),
                                np.asarray(z, float)])
 
-    def names(self):
+    def names(self) -> list[str]:
         """Names of the augmented state entries."""
         return (self.pose_names + self.model.state_names
                 + [f'z.{n}' for n in self.model.definition.z_names])
 
 
-def _step_functions(model):
+def _step_functions(model: 'Model') -> tuple[ca.Function, ca.Function, ca.Function]:
     """SX functions of one RK4 stage: f, a Newton step for the loads z, the residual g."""
     symbols = model.definition.symbols()
     args, z, g = symbols.args, symbols.z, symbols.g
@@ -75,7 +95,7 @@ def _step_functions(model):
     return f, newton, gres
 
 
-def rk4_function(model, name='rk4_step'):
+def rk4_function(model: 'Model', name: str = 'rk4_step') -> ca.Function:
     """CasADi function ``(X, u, p, dt, diss) -> (X_next, residual)`` of one RK4 step."""
     lay = Layout(model)
     f, newton, gres = _step_functions(model)
@@ -88,12 +108,12 @@ def rk4_function(model, name='rk4_step'):
     iu, iv, ir = (model.index(n) for n in ('u', 'v', 'r'))
     ispin = [model.index(n) for n in lay.spin_rates]
 
-    def loads(xs, zs):
+    def loads(xs: ca.MX, zs: ca.MX) -> ca.MX:
         for _ in range(2):
             zs = newton(xs, zs, u, p, diss)
         return zs
 
-    def rates(xs, zs, psi):
+    def rates(xs: ca.MX, zs: ca.MX, psi: ca.MX) -> tuple[ca.MX, ca.MX]:
         xd = f(xs, zs, u, p, diss)
         c, s = ca.cos(psi), ca.sin(psi)
         pd = ca.vertcat(xs[iu] * c - xs[iv] * s, xs[iu] * s + xs[iv] * c, xs[ir],
@@ -122,7 +142,8 @@ def rk4_function(model, name='rk4_step'):
                        ['X', 'u', 'p', 'dt', 'diss'], ['X_next', 'residual'])
 
 
-def _rk4_functions(model, chunk, compiled):
+def _rk4_functions(model: 'Model', chunk: int,
+                   compiled: object) -> tuple[ca.Function, ca.Function]:
     """(step, loop of ``chunk`` steps) of ``model``: CasADi functions, compiled if asked."""
     step = rk4_function(model)
     # mapaccum: X is accumulated, u is mapped (one per step), p, dt, diss broadcast.
@@ -140,7 +161,7 @@ class RK4:
     ``compiled``: as :class:`mp3_sim.model.Model` (True: C, cached by structure).
     """
 
-    def __init__(self, model, *, chunk=100, compiled=False):
+    def __init__(self, model: 'Model', *, chunk: int = 100, compiled: object = False) -> None:
         """Build the step and the chunked loop (``mapaccum``) for ``model``."""
         self.model = model
         self.layout = Layout(model)
@@ -154,7 +175,8 @@ class RK4:
             cache[key] = _rk4_functions(model, self.chunk, compiled)
         self.step, self.loop = cache[key]
 
-    def run_chunk(self, augmented, u_steps, dt, diss=1.0):
+    def run_chunk(self, augmented: ArrayLike, u_steps: ArrayLike, dt: float,
+                  diss: float = 1.0) -> tuple[FloatArray, FloatArray]:
         """Advance ``chunk`` steps; return (states after each step (size x chunk), residuals)."""
         u = np.asarray(u_steps, float).reshape(self.chunk, -1)
         if u.shape[1] < self.model.nu:     # (steering torque, drive force) of a lean model
@@ -163,7 +185,8 @@ class RK4:
         out, res = self.loop(augmented, u, self.model.p, dt, diss)
         return np.array(out), np.array(res).ravel()
 
-    def advance(self, augmented, u, dt, diss=1.0):
+    def advance(self, augmented: ArrayLike, u: ArrayLike, dt: float,
+                diss: float = 1.0) -> tuple[FloatArray, float]:
         """One step from ``augmented`` state with constant input ``u``."""
         out, res = self.step(augmented, u, self.model.p, dt, diss)
         return np.array(out).ravel(), float(res)
@@ -191,18 +214,21 @@ class Radau:
         Tolerances of scipy's step control.
     """
 
-    def __init__(self, model, *, chunk=100, rtol=1e-8, atol=1e-10):
+    def __init__(self, model: 'Model', *, chunk: int = 100, rtol: float = 1e-8,
+                 atol: float = 1e-10) -> None:
         """Keep the model and the tolerances (nothing to build: the model's Jacobian is used)."""
         self.model = model
         self.layout = Layout(model)
         self.chunk = int(chunk)
         self.rtol, self.atol = rtol, atol
         self.note = ''
+        self._z: FloatArray      # the last contact loads, set by run_chunk
         lay = self.layout
         self._iu, self._iv, self._ir = (model.index(n) for n in ('u', 'v', 'r'))
         self._ispin = [model.index(n) for n in lay.spin_rates]
 
-    def run_chunk(self, augmented, u_steps, dt, diss=1.0):
+    def run_chunk(self, augmented: ArrayLike, u_steps: ArrayLike, dt: float,
+                  diss: float = 1.0) -> tuple[FloatArray, FloatArray]:
         """Advance ``chunk`` steps of ``dt``; return (states (size x chunk), residuals (chunk,)).
 
         ``u_steps`` (chunk, nu): the input at the start of each step (N m, N, N m).
@@ -225,32 +251,33 @@ class Radau:
             x, pose = sol.y[:model.nx, k], sol.y[model.nx:, k]
             z = self._loads(x, u[k], diss)
             out[:, k] = lay.pack(pose, x, z)
-            residuals[k] = (np.max(np.abs(model.g(x, z, u[k], diss))) if model.nz else 0.0)
+            residuals[k] = (np.max(np.abs(model.g(x, z, u[k], diss=diss))) if model.nz
+                            else 0.0)
         return out, residuals
 
-    def _loads(self, x, u, diss):
+    def _loads(self, x: FloatArray, u: FloatArray, diss: float) -> FloatArray:
         """Contact loads at ``x`` (Newton from the last solve), or an empty vector."""
         if not self.model.nz:
             return np.zeros(0)
-        self._z = self.model.solve_z(x, self._z, u, diss)
+        self._z = self.model.solve_z(x, self._z, u, diss=diss)
         return self._z
 
-    def _rhs(self, y, u, diss):
+    def _rhs(self, y: FloatArray, u: FloatArray, diss: float) -> FloatArray:
         """d/dt of y = [x, pose]: the model's x' and the pose rates (ground-frame x, y)."""
         model = self.model
         x, psi = y[:model.nx], y[model.nx + 2]
-        xd = model.f(x, self._loads(x, u, diss), u, diss)
+        xd = model.f(x, self._loads(x, u, diss), u, diss=diss)
         c, s = np.cos(psi), np.sin(psi)
         iu, iv = self._iu, self._iv
         pd = [x[iu] * c - x[iv] * s, x[iu] * s + x[iv] * c, x[self._ir]]
         return np.concatenate([xd, pd, x[self._ispin]])
 
-    def _jac(self, y, u, diss):
+    def _jac(self, y: FloatArray, u: FloatArray, diss: float) -> FloatArray:
         """Exact Jacobian of :meth:`_rhs` (the model's A with the loads eliminated)."""
         model, n0 = self.model, self.model.nx
         x, psi = y[:n0], y[n0 + 2]
         j = np.zeros((y.size, y.size))
-        j[:n0, :n0] = model.linearize(x, self._loads(x, u, diss), u, diss)[0]
+        j[:n0, :n0] = model.linearize(x, self._loads(x, u, diss), u, diss=diss)[0]
         c, s = np.cos(psi), np.sin(psi)
         iu, iv = self._iu, self._iv
         j[n0, iu], j[n0, iv], j[n0, n0 + 2] = c, -s, -x[iu] * s - x[iv] * c
@@ -264,10 +291,10 @@ class Radau:
 class _Interpolated:
     """u(t) of a chunk: linear between row k at k dt and row k + 1, the last row held."""
 
-    def __init__(self, u, dt):
+    def __init__(self, u: FloatArray, dt: float) -> None:
         self.u, self.dt = u, dt
 
-    def __call__(self, t):
+    def __call__(self, t: float) -> FloatArray:
         s = min(max(t / self.dt, 0.0), len(self.u) - 1.0)
         k = min(int(s), len(self.u) - 2) if len(self.u) > 1 else 0
         if len(self.u) == 1:

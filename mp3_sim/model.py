@@ -16,10 +16,12 @@ an input vector, so overrides never recompile.
 """
 
 import threading
-from typing import NamedTuple
+from collections.abc import Mapping, Sequence
+from typing import Any, Literal, NamedTuple, cast
 
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.spatial.transform import Rotation
 
 from mp3_sim.buffered import BufferedFunction
@@ -28,17 +30,27 @@ from mp3_sim.errors import InputError
 from mp3_sim.spring import spring_energy
 from mp3_sim.state_space import Linearization
 from mp3_sim.tyre_adapter import load_vehicle_tyres
-from mp3_sim.vehicle_model import CONTACT_EPS, IGNORABLE, VARIANTS, build_model, structure_key
+from mp3_sim.vehicle_model import (CONTACT_EPS, IGNORABLE, VARIANTS, ModelDefinition,
+                                   build_model, structure_key)
+from mp3_sim.vehicle_params.vehicle import Vehicle
 
 __all__ = ['BodyData', 'Model', 'VARIANTS']
 
-_DEFINITIONS = {}     # structure_key -> definition: one per structure
+#: A float array (states, inputs, loads, matrices).
+FloatArray = NDArray[np.float64]
+#: How a model evaluates: compiled C (True), the CasADi virtual machine (False), or C when a
+#: compiler exists ('auto').
+Compiled = bool | Literal['auto']
+#: Ground pose of one body: position (3,) m and quaternion (4,) x, y, z, w.
+Pose = tuple[FloatArray, FloatArray]
+
+_DEFINITIONS: dict[str, ModelDefinition] = {}     # structure_key -> definition
 
 
 _DEFINITIONS_LOCK = threading.Lock()
 
 
-def _definition(vehicle, variant, tyres):
+def _definition(vehicle: Vehicle, variant: str, tyres: dict[str, Any]) -> ModelDefinition:
     """Return the symbolic definition of the structure; built only for a new structure.
 
     The key (:func:`mp3_sim.vehicle_model.structure_key`) is computed from the vehicle's layout
@@ -59,8 +71,8 @@ class BodyData(NamedTuple):
 
     name: str             #: body name (keys of :meth:`Model.body_poses`)
     mass: float           #: kg
-    inertia: np.ndarray   #: (3, 3) about the mass centre, body axes, kg m^2
-    wheel: str            #: wheel label ('rear', 'front', 'left', 'right'), None otherwise
+    inertia: FloatArray   #: (3, 3) about the mass centre, body axes, kg m^2
+    wheel: str | None     #: wheel label ('rear', 'front', 'left', 'right'), None otherwise
     radius: float         #: unloaded wheel radius (m), 0 for other bodies
     width: float          #: tyre width (m; 0 for thin non-slip wheels and other bodies)
 
@@ -72,7 +84,8 @@ class Model:
     numbers, slower; no compiler needed), 'auto' compiles when a compiler exists.
     """
 
-    def __init__(self, vehicle, variant='full', *, compiled='auto', tyres=None):
+    def __init__(self, vehicle: Vehicle, variant: str = 'full', *, compiled: Compiled = 'auto',
+                 tyres: dict[str, Any] | None = None) -> None:
         """Build the model of a loaded ``vehicle`` in ``variant`` ('full' | 'simplified')."""
         self.vehicle = vehicle
         self.tyres = tyres or load_vehicle_tyres(vehicle)
@@ -93,11 +106,11 @@ class Model:
         self.input_names = list(definition.input_names)
         self.nu = len(self.input_names)
         self._want_compiled = compiled
-        self._fun = None
+        self._fun: dict[str, Any] | None = None
         self._buffers = threading.local()     # per thread: name -> BufferedFunction
-        self._total_weight = None
+        self._total_weight: float | None = None
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         """Vehicle, variant, sizes and how it evaluates.
 
         Examples
@@ -106,23 +119,24 @@ class Model:
         >>> Model(load_vehicle('mp3'), 'full', compiled=False)
         Model('mp3', 'full': 14 coordinates, 28 states, 0 loads, 2 inputs, virtual machine)
         """
-        how = {True: 'compiled', False: 'virtual machine', 'auto': 'compiled if possible'}
+        how: dict[Compiled, str] = {True: 'compiled', False: 'virtual machine',
+                                    'auto': 'compiled if possible'}
         return (f'Model({self.vehicle.name!r}, {self.variant!r}: '
                 f'{len(self.definition.coords_full)} coordinates, {self.nx} states, {self.nz} '
                 f'loads, {self.nu} inputs, {how.get(self._want_compiled, self._want_compiled)})')
 
     # ---- compiled functions --------------------------------------------------------
     @property
-    def defn(self):
+    def defn(self) -> ModelDefinition:
         """The :class:`~mp3_sim.vehicle_model.ModelDefinition` (old name of ``definition``)."""
         return self.definition
 
     @property
-    def name(self):
+    def name(self) -> str:
         """Short structure name, e.g. ``three_wheeler_full``."""
         return f'{self.architecture}_{self.variant}'
 
-    def functions(self):
+    def functions(self) -> dict[str, Any]:
         """Return the numeric functions (compiled on first use, then cached).
 
         They belong to the definition, which every Model of the same structure shares, so a
@@ -137,7 +151,7 @@ class Model:
             self._fun = cache[use_c]
         return self._fun
 
-    def _make_functions(self, use_c):
+    def _make_functions(self, use_c: bool) -> dict[str, Any]:
         symbols = self.definition.symbols()
         x, z, u, f, g = symbols.x, symbols.z, symbols.u, symbols.f, symbols.g
         args = symbols.args
@@ -154,7 +168,8 @@ class Model:
         return compile_functions(f'mp3_{self.name}', fun) if use_c else \
             {fn.name(): fn for fn in fun}
 
-    def _call(self, name, x, z, u, diss):
+    def _call(self, name: str, x: ArrayLike, z: ArrayLike, u: ArrayLike,
+              diss: float) -> list[FloatArray]:
         """Numeric function ``name`` at (x, z, u, p, diss): list of dense arrays.
 
         Through the function's buffers (:mod:`mp3_sim.buffered`, one set per thread); an
@@ -172,7 +187,7 @@ class Model:
         return [np.array(r) for r in (res if isinstance(res, (tuple, list)) else [res])]
 
     # ---- evaluation --------------------------------------------------------------------
-    def full_input(self, u):
+    def full_input(self, u: ArrayLike) -> FloatArray:
         """Return ``u`` (N m, N, ...) padded with zeros to :attr:`nu` inputs.
 
         ``(steering_torque, drive_force)`` stays a valid input of a model that also has a
@@ -184,7 +199,8 @@ class Model:
                              f'({", ".join(self.input_names)})')
         return np.concatenate([u, np.zeros(self.nu - u.size)]) if u.size < self.nu else u
 
-    def f(self, x, z=None, u=(0.0, 0.0), diss=1.0):
+    def f(self, x: ArrayLike, z: ArrayLike | None = None, u: ArrayLike = (0.0, 0.0), *,
+          diss: float = 1.0) -> FloatArray:
         """Return the state derivative x'.
 
         Parameters
@@ -205,17 +221,19 @@ class Model:
         z = self._z(x, z, u, diss)
         return self._call('f', x, z, u, diss)[0].ravel()
 
-    def g(self, x, z, u=(0.0, 0.0), diss=1.0):
+    def g(self, x: ArrayLike, z: ArrayLike, u: ArrayLike = (0.0, 0.0), *,
+          diss: float = 1.0) -> FloatArray:
         """Algebraic residual (N): contact reaction minus the load used by the tyres."""
         return self._call('g', x, z, u, diss)[0].ravel()
 
-    def solve_z(self, x, z0=None, u=(0.0, 0.0), diss=1.0, tol=1e-9, max_iter=20):
+    def solve_z(self, x: ArrayLike, z0: ArrayLike | None = None, u: ArrayLike = (0.0, 0.0), *,
+                diss: float = 1.0, tol: float = 1e-9, max_iter: int = 20) -> FloatArray:
         """Solve the normal loads of the rigid contacts consistent with state ``x`` (Newton)."""
         if self.nz == 0:
             return np.zeros(0)
         z = np.full(self.nz, self.total_weight() / self.nz) if z0 is None else np.array(z0)
         for _ in range(max_iter):
-            r = self.g(x, z, u, diss)
+            r = self.g(x, z, u, diss=diss)
             gz = self._call('g_z', x, z, u, diss)[0]
             dz = np.linalg.solve(gz, -r)
             z = z + dz
@@ -223,12 +241,13 @@ class Model:
                 return z
         return z
 
-    def _z(self, x, z, u, diss):
+    def _z(self, x: ArrayLike, z: ArrayLike | None, u: ArrayLike, diss: float) -> FloatArray:
         if self.nz == 0:
             return np.zeros(0)
-        return self.solve_z(x, z, u, diss) if z is None else np.asarray(z, float)
+        return self.solve_z(x, z, u, diss=diss) if z is None else np.asarray(z, float)
 
-    def linearize(self, x, z=None, u=(0.0, 0.0), diss=1.0):
+    def linearize(self, x: ArrayLike, z: ArrayLike | None = None, u: ArrayLike = (0.0, 0.0), *,
+                  diss: float = 1.0) -> Linearization:
         """Return the exact state matrix A and input matrix B at (x, z, u), with their names.
 
         Rigid contacts: the algebraic loads are eliminated by the implicit-function theorem,
@@ -258,15 +277,16 @@ class Model:
         True
         """
         z = self._z(x, z, u, diss)
-        return self.linearization(self.eliminate_loads(self.jacobians(x, z, u, diss)), x, z,
-                                  u, diss)
+        return self.linearization(self.eliminate_loads(self.jacobians(x, z, u, diss=diss)), x,
+                                  z, u, diss=diss)
 
-    def linearization(self, pair, x, z=None, u=(0.0, 0.0), diss=1.0):
+    def linearization(self, pair: Sequence[ArrayLike], x: ArrayLike, z: ArrayLike | None = None,
+                      u: ArrayLike = (0.0, 0.0), *, diss: float = 1.0) -> Linearization:
         """Return an (A, B) pair at (x, z, u) as a :class:`~mp3_sim.state_space.Linearization`."""
         return Linearization(pair[0], pair[1], self.state_names, self.input_names, x, z,
                              self.full_input(u), diss)
 
-    def eliminate_loads(self, jacobians):
+    def eliminate_loads(self, jacobians: Sequence[FloatArray]) -> tuple[FloatArray, FloatArray]:
         """State and input matrices (A, B) from the DAE Jacobians of :meth:`jacobians`.
 
         A = f_x - f_z g_z^-1 g_x and B = f_u - f_z g_z^-1 g_u (implicit-function theorem);
@@ -279,7 +299,8 @@ class Model:
             fu = fu - fz @ k[:, self.nx:]
         return fx, fu
 
-    def jacobians(self, x, z, u=(0.0, 0.0), diss=1.0):
+    def jacobians(self, x: ArrayLike, z: ArrayLike, u: ArrayLike = (0.0, 0.0), *,
+                  diss: float = 1.0) -> tuple[FloatArray, ...]:
         """Partial derivatives of the DAE at (x, z, u), before eliminating the loads.
 
         Returns
@@ -289,17 +310,23 @@ class Model:
         """
         return tuple(self._call('lin', x, z, u, diss))
 
-    def outputs(self, x, z=None, u=(0.0, 0.0), diss=1.0):
-        """Named diagnostics (tyre forces, energies, penetrations...) as a dict."""
-        z = self._z(x, z, u, diss)
-        vals = self._call('outputs', x, z, u, diss)[0].ravel()
-        out, i = {}, 0
+    def outputs(self, x: ArrayLike, z: ArrayLike | None = None, u: ArrayLike = (0.0, 0.0), *,
+                diss: float = 1.0) -> dict[str, Any]:
+        """Named diagnostics (tyre forces, energies, penetrations...) as a dict.
+
+        A size-1 output is a NumPy float, any other a (size,) array (a matrix column-major).
+        """
+        zz = self._z(x, z, u, diss)
+        vals = self._call('outputs', x, zz, u, diss)[0].ravel()
+        out: dict[str, Any] = {}
+        i = 0
         for name, size in zip(self.definition.output_names, self.definition.output_sizes):
             out[name] = vals[i] if size == 1 else vals[i:i + size]
             i += size
         return out
 
-    def energy(self, x, z=None, u=(0.0, 0.0)):
+    def energy(self, x: ArrayLike, z: ArrayLike | None = None,
+               u: ArrayLike = (0.0, 0.0)) -> float:
         """Total mechanical energy (J): kinetic + gravity + suspension springs + radial tyres.
 
         The spring energies integrate the same tabulated curves the model uses
@@ -320,7 +347,7 @@ class Model:
                 e += _smooth_spring_energy(k, pen, CONTACT_EPS)
         return e
 
-    def _spring_energy(self, key, stroke):
+    def _spring_energy(self, key: str, stroke: float) -> float:
         """Energy (J) in spring-damper ``key`` at ``stroke``: its table, or linear stiffness."""
         if self.vehicle.has(f'{key}.spring'):
             table = self.vehicle.get(f'{key}.spring')
@@ -328,7 +355,10 @@ class Model:
         return 0.5 * float(self.vehicle.get(f'{key}.stiffness')) * stroke ** 2
 
     # ---- bodies ----------------------------------------------------------------------
-    def body_poses(self, x, z=None, pose=None, u=(0.0, 0.0), q_full=None):
+    def body_poses(self, x: ArrayLike, z: ArrayLike | None = None, *,
+                   pose: Mapping[str, float] | ArrayLike | None = None,
+                   u: ArrayLike = (0.0, 0.0), q_full: ArrayLike | None = None
+                   ) -> dict[str, Pose]:
         """Ground pose of every body, from the same kinematics the equations use.
 
         Parameters
@@ -358,30 +388,32 @@ class Model:
         definition = self.definition
         if q_full is None:
             q_full = self.outputs(x, z, u)['q_full']
-        q_full = np.array(q_full, float).ravel()
+        q = np.array(q_full, float).ravel()
         for name, value in self._pose_values(pose).items():
-            q_full[definition.coords_full.index(name)] = value
+            q[definition.coords_full.index(name)] = value
         positions, rotations = (np.array(a) for a in
-                                definition.body_poses(q_full, self.p))
+                                definition.body_poses(q, self.p))
         quats = Rotation.from_matrix(
             [rotations[:, 3 * i:3 * i + 3] for i in range(len(definition.bodies))]).as_quat()
         return {body.name: (positions[:, i].copy(), quats[i])
                 for i, body in enumerate(definition.bodies)}
 
-    def _pose_values(self, pose):
+    def _pose_values(self, pose: Mapping[str, float] | ArrayLike | None) -> Mapping[str, float]:
         if pose is None:
             return {}
-        if not hasattr(pose, 'items'):
+        if hasattr(pose, 'items'):
+            values = cast(Mapping[str, float], pose)
+        else:
             names = ['x', 'y', 'psi'] + [n[:-4] for n in self.definition.w_names
                                          if n.startswith('chi')]
-            pose = dict(zip(names, np.asarray(pose, float)))
-        bad = [n for n in pose if n not in IGNORABLE or n not in self.definition.coords_full]
+            values = dict(zip(names, np.asarray(pose, float)))
+        bad = [n for n in values if n not in IGNORABLE or n not in self.definition.coords_full]
         if bad:
             raise InputError(f'pose coordinate {bad[0]!r} is not an ignorable coordinate of '
                              f'{self.name}')
-        return pose
+        return values
 
-    def bodies(self):
+    def bodies(self) -> list[BodyData]:
         """Every body with its mass, inertia and wheel geometry (list of :class:`BodyData`)."""
         masses, inertias, radii = (np.array(a) for a in
                                    self.definition.body_properties(self.p))
@@ -395,7 +427,7 @@ class Model:
         return out
 
     # ---- helpers ---------------------------------------------------------------------
-    def index(self, name):
+    def index(self, name: str) -> int:
         """Index of a state by name (e.g. 'phi', 'u', 'delta_dot')."""
         try:
             return self.state_names.index(name)
@@ -403,7 +435,7 @@ class Model:
             raise InputError(f'no state {name!r} in {self.name}; states: '
                              f'{", ".join(self.state_names)}') from None
 
-    def total_weight(self):
+    def total_weight(self) -> float:
         """Total weight (N) of the vehicle, from the model's own mass data.
 
         Computed once: like :attr:`p`, it is fixed when the model is built (the trim
@@ -413,7 +445,7 @@ class Model:
             self._total_weight = float(self.vehicle.total_mass() * self.vehicle.get('gravity'))
         return self._total_weight
 
-    def wheel_radius(self, which):
+    def wheel_radius(self, which: str) -> float:
         """Unloaded radius (m) of the 'rear' or 'front' wheel, as the model uses it.
 
         The vehicle file's radius wins over the tyre file's: the radius of the model's wheel
@@ -425,7 +457,7 @@ class Model:
                 return float(radii[i])
         raise InputError(f"no {which!r} wheel in {self.name} (use 'rear' or 'front')")
 
-    def straight_state(self, speed):
+    def straight_state(self, speed: float) -> FloatArray:
         """Upright straight running at ``speed`` (m/s) with rolling wheels (a first guess)."""
         x = np.zeros(self.nx)
         x[self.index('u')] = speed
@@ -439,7 +471,7 @@ class Model:
         return x
 
 
-def _smooth_spring_energy(k, pen, eps):
+def _smooth_spring_energy(k: float, pen: float, eps: float) -> float:
     """Integral from 0 to ``pen`` of 0.5 (k s + sqrt((k s)^2 + eps^2)) ds (J)."""
     a = k * pen
     return 0.5 * (0.5 * k * pen ** 2

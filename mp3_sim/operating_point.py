@@ -17,19 +17,25 @@ point's eigen-decomposition (conjugates share a name): by default
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 import math
-from typing import Callable, Optional
+from typing import TYPE_CHECKING, Any, Callable, Optional
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.errors import InputError
 from mp3_sim.modes import name_roots
-from mp3_sim.trim import newton, sweep
+from mp3_sim.trim import TrimResult, newton, sweep
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+    from mp3_sim.stepper import Stepper
 
 #: ``namer(model, lam, vec)``: one mode name per eigenvalue ``lam[i]`` (eigenvector
 #: ``vec[:, i]``), the same name for both members of a complex pair.
-ModeNamer = Callable[[object, np.ndarray, np.ndarray], list]
+ModeNamer = Callable[['Model', NDArray[np.complex128], NDArray[np.complex128]], Sequence[str]]
 
 #: The ROS type the fields of :func:`modal_analysis_fields` encode.
 MODAL_ANALYSIS_TYPE = 'mp3_stability_interfaces/msg/ModalAnalysis'
@@ -54,19 +60,19 @@ class OperatingPointAnalysis:
     trimmed: bool
     trim_residual: float
     note: str
-    state_names: list
-    state: np.ndarray
-    algebraic_names: list
-    algebraic: np.ndarray
-    input_names: list
-    inputs: np.ndarray
-    a: np.ndarray
-    b: np.ndarray
-    eigenvalues: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
-    modes: list = field(default_factory=list)
+    state_names: list[str]
+    state: NDArray[np.float64]
+    algebraic_names: list[str]
+    algebraic: NDArray[np.float64]
+    input_names: list[str]
+    inputs: NDArray[np.float64]
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    eigenvalues: NDArray[np.complex128] = field(default_factory=lambda: np.zeros(0, complex))
+    modes: list[str] = field(default_factory=list)
 
 
-def eigen_sorted(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def eigen_sorted(a: NDArray[np.float64]) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
     """Eigenvalues and eigenvectors of ``a``, sorted by ``|lambda|`` then by ``-Im lambda``.
 
     >>> lam, _vec = eigen_sorted(np.array([[0.0, 1.0], [-4.0, 0.0]]))
@@ -78,7 +84,8 @@ def eigen_sorted(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return lam[order], vec[:, order]
 
 
-def _analysis(model, x, z, u, namer: Optional[ModeNamer], **point) -> OperatingPointAnalysis:
+def _analysis(model: Model, x: ArrayLike, z: ArrayLike, u: ArrayLike,
+              namer: Optional[ModeNamer], **point: Any) -> OperatingPointAnalysis:
     """Linearize ``model`` at (x, z, u); ``point`` holds the descriptive fields."""
     zz = z if model.nz else None
     a, b = model.linearize(x, zz, u)    # a bare (A, B) or a named result that unpacks so
@@ -95,15 +102,15 @@ def _analysis(model, x, z, u, namer: Optional[ModeNamer], **point) -> OperatingP
         eigenvalues=lam, modes=names, **point)
 
 
-def _full_inputs(model, u) -> np.ndarray:
+def _full_inputs(model: Model, u: ArrayLike) -> NDArray[np.float64]:
     """``u`` padded with zeros to the model's inputs (a trim gives steering and drive only)."""
     out = np.zeros(model.nu)
-    u = np.asarray(u, float)
-    out[:min(u.size, model.nu)] = u[:model.nu]
+    uu = np.asarray(u, float)
+    out[:min(uu.size, model.nu)] = uu[:model.nu]
     return out
 
 
-def at_steady_state(model, speed: float, radius: float = math.inf,
+def at_steady_state(model: Model, speed: float, radius: float = math.inf,
                     namer: Optional[ModeNamer] = name_roots) -> OperatingPointAnalysis:
     """Trim ``model`` at ``speed`` (m/s) on ``radius`` (m; inf = straight) and linearize.
 
@@ -126,7 +133,8 @@ def at_steady_state(model, speed: float, radius: float = math.inf,
                      note='steady state trimmed by continuation (mp3_sim.trim.sweep)')
 
 
-def _refined(model, speed, radius, x, z, u):
+def _refined(model: Model, speed: float, radius: float, x: NDArray[np.float64],
+             z: NDArray[np.float64], u: NDArray[np.float64]) -> TrimResult | None:
     """Return the trim near (x, z, u) at ``speed`` and ``radius``, or None when not near one."""
     if speed <= 0.1:
         return None
@@ -137,7 +145,8 @@ def _refined(model, speed, radius, x, z, u):
     return tr if near else None
 
 
-def at_current_state(stepper, namer: Optional[ModeNamer] = name_roots) -> OperatingPointAnalysis:
+def at_current_state(stepper: Stepper,
+                     namer: Optional[ModeNamer] = name_roots) -> OperatingPointAnalysis:
     """Linearize the running simulation ``stepper`` (:class:`mp3_sim.stepper.Stepper`) now.
 
     When the state is near a steady state (the trim Newton at the current speed and yaw rate
@@ -162,7 +171,7 @@ def at_current_state(stepper, namer: Optional[ModeNamer] = name_roots) -> Operat
                           '(mp3_sim.trim.newton), then linearized')
 
 
-def _speed(model, x) -> float:
+def _speed(model: Model, x: NDArray[np.float64]) -> float:
     """Ground speed of the rear contact, hypot(u, v) (m/s)."""
     return float(math.hypot(x[model.index('u')], x[model.index('v')]))
 
@@ -177,7 +186,7 @@ def damping_ratio(lam: complex) -> float:
     return 0.0 if mag == 0 else -lam.real / mag
 
 
-def eigenvalue_fields(lam: complex, mode: str, branch: str = '') -> dict:
+def eigenvalue_fields(lam: complex, mode: str, branch: str = '') -> dict[str, Any]:
     """Fields of one ``mp3_stability_interfaces/msg/Eigenvalue`` (docs/contracts.md).
 
     >>> f = eigenvalue_fields(complex(-1.0, 2 * math.pi), 'weave')
@@ -195,7 +204,8 @@ def _radius_field(radius: float) -> float:
     return 0.0 if math.isinf(radius) else float(radius)
 
 
-def from_trim(trim, eigenvalues, modes, note: str = '') -> OperatingPointAnalysis:
+def from_trim(trim: TrimResult, eigenvalues: ArrayLike, modes: Sequence[str],
+              note: str = '') -> OperatingPointAnalysis:
     """Return the :class:`OperatingPointAnalysis` of a :class:`mp3_sim.trim.TrimResult`.
 
     Its eigenvalues (1/s) and mode names were found elsewhere (a sweep); A and B are empty.
@@ -214,7 +224,8 @@ def from_trim(trim, eigenvalues, modes, note: str = '') -> OperatingPointAnalysi
 
 def modal_analysis_fields(res: OperatingPointAnalysis, *, vehicle: str, variant: str,
                           stamp_ns: int = 0, steady: Optional[bool] = None,
-                          target_speed: float = 0.0, branches: Optional[list] = None) -> dict:
+                          target_speed: float = 0.0,
+                          branches: Optional[Sequence[str]] = None) -> dict[str, Any]:
     """Fields of a ``mp3_stability_interfaces/msg/ModalAnalysis`` of ``res`` (nested dicts).
 
     ``stamp_ns`` is the header stamp (ns; the simulated time), ``steady`` defaults to
@@ -245,7 +256,7 @@ def modal_analysis_fields(res: OperatingPointAnalysis, *, vehicle: str, variant:
     return fields
 
 
-def _check_finite(obj, where: str = 'ModalAnalysis') -> None:
+def _check_finite(obj: object, where: str = 'ModalAnalysis') -> None:
     """Raise ValueError naming the first non-finite number in nested dicts and lists."""
     if isinstance(obj, float) and not math.isfinite(obj):
         raise ValueError(f'{where} is {obj!r}: not finite')

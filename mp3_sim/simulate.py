@@ -10,18 +10,43 @@ ever returned in the history.
 """
 
 import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Protocol, cast
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.errors import InputError
 from mp3_sim.integrators import Layout
-from mp3_sim.stepper import joint_values, METHODS, Stepper
+from mp3_sim.stepper import Event, joint_values, METHODS, Stepper
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+
+#: A float array (times, states, inputs).
+FloatArray = NDArray[np.float64]
+#: Rider inputs as a function of time: t (s) -> (steering torque N m, drive force N[, lean
+#: torque N m]).
+InputFunction = Callable[[float], ArrayLike]
+
+
+class HasValue(Protocol):
+    """A manoeuvre: anything whose ``value(t)`` gives the inputs at t (s)."""
+
+    def value(self, t: float, /) -> ArrayLike:
+        """Return the inputs at ``t`` (s)."""
+        ...
+
+
+#: What :func:`simulate` takes as ``inputs``.
+Inputs = Sequence[float] | InputFunction | HasValue | None
 
 
 class SimResult:
     """Time history and status of one run (SI units, radians)."""
 
-    def __init__(self, model, layout, t, states, inputs, status, reason, t_stop):
+    def __init__(self, model: 'Model', layout: Layout, t: ArrayLike, states: ArrayLike,
+                 inputs: ArrayLike, status: str, reason: str, t_stop: float) -> None:
         """Store the run."""
         self.model = model
         self.layout = layout
@@ -31,28 +56,29 @@ class SimResult:
         self.status = status          # 'completed' | 'capsized' | 'diverged' | 'event'
         self.reason = reason
         self.t_stop = t_stop
-        self.t_events = []            # per event of simulate(events=...): times (s)
+        # per event of simulate(events=...): times (s)
+        self.t_events: list[FloatArray] = []
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         """Model, status, samples and stop time."""
         return (f'SimResult({self.model.name}, {self.status}, {len(self.t)} samples, '
                 f't_stop = {self.t_stop:.4g} s' + (f': {self.reason}' if self.reason else '')
                 + ')')
 
     @property
-    def names(self):
+    def names(self) -> list[str]:
         """Names of the columns of ``states``."""
         return self.layout.names()
 
-    def column(self, name):
+    def column(self, name: str) -> FloatArray:
         """Time history of one state by name."""
         return self.states[:, self.names.index(name)]
 
-    def ok(self):
+    def ok(self) -> bool:
         """Return True when the run reached its duration."""
         return self.status == 'completed'
 
-    def joints(self):
+    def joints(self) -> tuple[list[str], FloatArray, FloatArray]:
         """Return (names, positions, velocities): every generalized coordinate by its paper name.
 
         Positions and velocities have shape (len(t), len(names)); see
@@ -70,13 +96,13 @@ class SimResult:
         return names, pos, vel
 
 
-def _input_function(inputs):
+def _input_function(inputs: Inputs) -> InputFunction:
     if inputs is None:
         return lambda t: (0.0, 0.0)
     if callable(inputs):
         return inputs
     if hasattr(inputs, 'value'):
-        return inputs.value
+        return cast(HasValue, inputs).value
     u = tuple(float(v) for v in inputs)
     if len(u) not in (2, 3):
         raise InputError('inputs: give (steering torque N m, drive force N[, rider lean torque '
@@ -84,7 +110,7 @@ def _input_function(inputs):
     return lambda t: u
 
 
-def initial_state(model, speed, x0=None):
+def initial_state(model: 'Model', speed: float, x0: ArrayLike | None = None) -> FloatArray:
     """Augmented initial state: straight running at ``speed`` unless ``x0`` (model state).
 
     Parameters
@@ -111,7 +137,8 @@ def initial_state(model, speed, x0=None):
     return lay.pack(np.zeros(lay.npose), x, z)
 
 
-def _start_state(model, speed, x0, state0):
+def _start_state(model: 'Model', speed: float, x0: ArrayLike | None,
+                 state0: ArrayLike | None) -> FloatArray:
     """Return the augmented start: from ``x0`` (model state) or ``state0``, not both."""
     if state0 is None:
         return initial_state(model, speed, x0)
@@ -125,7 +152,7 @@ def _start_state(model, speed, x0, state0):
     return state
 
 
-def _check_options(duration, dt, method, record_every):
+def _check_options(duration: float, dt: float, method: str, record_every: int) -> None:
     if not (duration > 0 and math.isfinite(duration)):
         raise InputError(f'duration {duration!r}: a finite number of seconds > 0')
     if not (dt > 0 and math.isfinite(dt)):
@@ -136,9 +163,12 @@ def _check_options(duration, dt, method, record_every):
         raise InputError(f'record_every {record_every!r}: an integer >= 1')
 
 
-def simulate(model, duration, *, speed=10.0, x0=None, state0=None, inputs=None, dt=1e-3,
-             method='rk4', record_every=1, max_roll=1.2, max_steer=1.2, diss=1.0,
-             compiled=False, chunk=100, events=()):
+def simulate(model: 'Model', duration: float, *, speed: float = 10.0,
+             x0: ArrayLike | None = None, state0: ArrayLike | None = None,
+             inputs: Inputs = None, dt: float = 1e-3, method: str = 'rk4',
+             record_every: int = 1, max_roll: float = 1.2, max_steer: float = 1.2,
+             diss: float = 1.0, compiled: bool = False, chunk: int = 100,
+             events: Sequence[Event] = ()) -> SimResult:
     """Integrate ``model`` for ``duration`` s; return a :class:`SimResult`.
 
     Every method runs through the one :class:`mp3_sim.stepper.Stepper`, so the options and
@@ -201,11 +231,29 @@ def simulate(model, duration, *, speed=10.0, x0=None, state0=None, inputs=None, 
     stepper = Stepper(model, state, ufun(0.0), dt, chunk=chunk, compiled=compiled,
                       max_roll=max_roll, max_steer=max_steer, diss=diss, method=method,
                       events=events)
-    times, states, ins = [0.0], [state], [stepper.u.copy()]
+    times, states, ins = _record(stepper, state, ufun, nsteps=nsteps, dt=dt,
+                                 record_every=record_every)
+    status, reason, t_stop = ((stepper.status, stepper.reason, stepper.t) if stepper.stopped
+                              else ('completed', '', nsteps * dt))
+    result = SimResult(model, stepper.layout, times, states, ins, status, reason, t_stop)
+    result.t_events = [np.array(t) for t in stepper.t_events]
+    return result
+
+
+def _record(stepper: Stepper, start: FloatArray, ufun: InputFunction, *, nsteps: int,
+            dt: float, record_every: int
+            ) -> tuple[list[float], list[FloatArray], list[FloatArray]]:
+    """Run ``stepper`` from ``start`` to ``nsteps`` steps of ``dt`` or its stop.
+
+    Return the kept (t, state, input): the start, every ``record_every``-th step, and the
+    state that passed a limit whatever ``record_every`` says.
+    """
+    model = stepper.model
+    times, states, ins = [0.0], [start], [stepper.u.copy()]
     while stepper.steps < nsteps and not stepper.stopped:
         first = stepper.steps
         per_step = [ufun((first + k) * dt) for k in range(stepper.chunk)]
-        kept = stepper.advance(per_step, steps=nsteps - first)
+        kept = stepper.advance(cast(ArrayLike, per_step), steps=nsteps - first)
         for k, state in enumerate(kept):
             step = first + k + 1
             # The state that passed a limit is recorded whatever record_every says.
@@ -213,8 +261,4 @@ def simulate(model, duration, *, speed=10.0, x0=None, state0=None, inputs=None, 
                 times.append(step * dt)
                 states.append(state)
                 ins.append(model.full_input(per_step[k]))
-    status, reason, t_stop = ((stepper.status, stepper.reason, stepper.t) if stepper.stopped
-                              else ('completed', '', nsteps * dt))
-    result = SimResult(model, stepper.layout, times, states, ins, status, reason, t_stop)
-    result.t_events = [np.array(t) for t in stepper.t_events]
-    return result
+    return times, states, ins

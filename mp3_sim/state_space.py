@@ -8,9 +8,10 @@ to a python-control ``StateSpace`` (:meth:`Linearization.to_statespace`) where p
 installed (it is not a dependency of this package).
 """
 
-from typing import Iterator, Optional, Sequence
+from typing import Any, Iterator, Optional, Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 
 class Linearization:
@@ -41,9 +42,9 @@ class Linearization:
     True
     """
 
-    def __init__(self, A: np.ndarray, B: np.ndarray, state_names: Sequence[str],
-                 input_names: Sequence[str], x: np.ndarray, z: Optional[np.ndarray] = None,
-                 u: Optional[np.ndarray] = None, diss: float = 1.0) -> None:
+    def __init__(self, A: ArrayLike, B: ArrayLike, state_names: Sequence[str],
+                 input_names: Sequence[str], x: ArrayLike, z: Optional[ArrayLike] = None,
+                 u: Optional[ArrayLike] = None, diss: float = 1.0) -> None:
         """Store the matrices, their names and the operating point."""
         self.A = np.asarray(A, float)
         self.B = np.asarray(B, float)
@@ -60,7 +61,7 @@ class Linearization:
         self.diss = float(diss)
 
     # the (A, B) pair it used to be
-    def __iter__(self) -> Iterator[np.ndarray]:
+    def __iter__(self) -> Iterator[NDArray[np.float64]]:
         """Yield A, then B (``A, B = model.linearize(x)``)."""
         yield self.A
         yield self.B
@@ -69,7 +70,7 @@ class Linearization:
         """Return 2: the pair (A, B)."""
         return 2
 
-    def __getitem__(self, index: int) -> np.ndarray:
+    def __getitem__(self, index: int) -> NDArray[np.float64]:
         """Return A (0) or B (1)."""
         return (self.A, self.B)[index]
 
@@ -80,11 +81,11 @@ class Linearization:
         return (f'Linearization({nx} state{"s" * (nx != 1)}, {nu} input{"s" * (nu != 1)}: '
                 f'{names}; {", ".join(self.input_names)})')
 
-    def eigenvalues(self) -> np.ndarray:
+    def eigenvalues(self) -> NDArray[np.complex128]:
         """Eigenvalues of A (1/s), as numpy gives them."""
         return np.linalg.eigvals(self.A)
 
-    def to_statespace(self):
+    def to_statespace(self) -> Any:
         """Return a python-control ``StateSpace`` (outputs: every state, D = 0).
 
         Needs python-control (``pip install control``), which this package does not depend

@@ -122,6 +122,7 @@ def _parts_function(model: 'Model') -> tuple[Any, list[str]]:
     if reactions.numel():
         # B q'' = h - Jc^T lambda: the rigid contacts' reactions are the normal loads
         steer = coords.full.index('delta')
+        assert state.constraint_jacobian is not None, 'rigid contacts have a constraint Jacobian'
         jac = sub(state.constraint_jacobian)
         for i, wheel in enumerate(assembled.kinematics.wheels):
             name = f'tyre_normal.{wheel.label}'

@@ -23,12 +23,24 @@ Stop rules, checked after every step in this order:
 """
 
 import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.errors import InputError
-from mp3_sim.integrators import Layout, Radau, RK4
-from mp3_sim.trim import straight
+from mp3_sim.integrators import Integrator, Layout, Radau, RK4
+from mp3_sim.trim import TrimResult, straight
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+
+#: A float array (states, inputs).
+FloatArray = NDArray[np.float64]
+#: ``event(t, state) -> float`` (s, the augmented state); optional attributes ``direction``
+#: and ``terminal`` as scipy's ``solve_ivp`` events.
+Event = Callable[[float, FloatArray], float]
 
 MAX_TORQUE = 500.0    # N m, largest steering torque accepted by set_input
 MAX_FORCE = 20000.0   # N, largest drive force accepted by set_input
@@ -37,13 +49,14 @@ INPUT_NAMES = ('steering_torque', 'drive_force', 'rider_lean_torque')
 INPUT_DECAY = 0.1     # s, time constant of a stale input's decay to zero
 STOPPED = ('capsized', 'diverged', 'event')
 #: Integration methods (:mod:`mp3_sim.integrators`), each sampled every dt.
-METHODS = {'rk4': RK4, 'radau': Radau}
+METHODS: dict[str, type[RK4] | type[Radau]] = {'rk4': RK4, 'radau': Radau}
 # The floating base: ground position, heading and rear-wheel-centre height. A ROS
 # joint_states leaves them out (they are the base pose: odom, /tf).
 FLOATING_BASE = ('x', 'y', 'psi', 'r2')
 
 
-def joint_values(model, layout, state, outputs, floating_base=True):
+def joint_values(model: 'Model', layout: Layout, state: FloatArray, outputs: dict[str, Any],
+                 floating_base: bool = True) -> tuple[list[str], FloatArray, FloatArray]:
     """Return (names, q, qd): every generalized coordinate by its paper name, and its rate.
 
     Parameters
@@ -114,9 +127,11 @@ class Stepper:
         Largest |steering torque| (N m) and |drive force| (N) that :meth:`set_input` takes.
     """
 
-    def __init__(self, model, state, inputs, dt, *, chunk=100, compiled=False, max_roll=1.2,
-                 max_steer=1.2, diss=1.0, limits=(MAX_TORQUE, MAX_FORCE), method='rk4',
-                 events=()):
+    def __init__(self, model: 'Model', state: ArrayLike, inputs: ArrayLike, dt: float, *,
+                 chunk: int = 100, compiled: bool = False, max_roll: float = 1.2,
+                 max_steer: float = 1.2, diss: float = 1.0,
+                 limits: Sequence[float] = (MAX_TORQUE, MAX_FORCE), method: str = 'rk4',
+                 events: Sequence[Event] = ()) -> None:
         """Build the integrator and start at ``state`` with ``inputs``."""
         self.model = model
         self.layout = Layout(model)
@@ -126,10 +141,12 @@ class Stepper:
         if method not in METHODS:
             raise InputError(f'method {method!r}: one of {", ".join(map(repr, METHODS))}')
         self.method = method
-        self.integrator = (RK4(model, chunk=int(chunk), compiled=compiled) if method == 'rk4'
-                           else METHODS[method](model, chunk=int(chunk)))
+        self.integrator: Integrator = (RK4(model, chunk=int(chunk), compiled=compiled)
+                                       if method == 'rk4'
+                                       else METHODS[method](model, chunk=int(chunk)))
         self.events = list(events)
-        self.t_events = [[] for _ in self.events]   # times (s) of each event's sign changes
+        # times (s) of each event's sign changes
+        self.t_events: list[list[float]] = [[] for _ in self.events]
         self.chunk = self.integrator.chunk
         self._initial = (np.array(state, float), model.full_input(inputs))
         self.limits = tuple(limits) + (MAX_LEAN_TORQUE,) * (model.nu - len(limits))
@@ -138,25 +155,27 @@ class Stepper:
         self._load_tolerance = 1e-3 * model.total_weight()    # N, contact-load residual
         self.dropped = dict.fromkeys(INPUT_NAMES[:model.nu], 0)
         self.steps = 0         # steps taken since construction (reset keeps counting)
-        self.trim = None       # the steady state the run started from, when there is one
+        # the steady state the run started from, when there is one
+        self.trim: TrimResult | None = None
         self.reset()
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         """Model, method, time and status."""
         return (f'Stepper({self.model.name}, {self.method}, dt = {self.dt:g} s, '
                 f't = {self.t:.4g} s, {self.status})')
 
     # --- state ----------------------------------------------------------------------------
-    def reset(self):
+    def reset(self) -> None:
         """Back to the initial state and inputs; status 'running' (the time keeps running)."""
-        self.state = self._initial[0].copy()
-        self.u = self._initial[1].copy()
+        self.state: FloatArray = self._initial[0].copy()
+        self.u: FloatArray = self._initial[1].copy()
         self.status, self.reason = 'running', ''
-        self.input_time = [None] * self.model.nu   # sim time (s) each input was last taken
+        # sim time (s) each input was last taken
+        self.input_time: list[float | None] = [None] * self.model.nu
         self.limit_passed = False    # True when the run stopped at a kept state (rules 3-5)
         self._event_values = [float(event(self.t, self.state)) for event in self.events]
 
-    def restart(self):
+    def restart(self) -> None:
         """Reset (:meth:`reset`) in a new stamp epoch: the time first moves on one chunk.
 
         A running node's reset: its first state after the reset is stamped one publish
@@ -167,30 +186,30 @@ class Stepper:
         self.reset()
 
     @property
-    def t(self):
+    def t(self) -> float:
         """Simulated time (s): steps times dt, so it never goes back (reset keeps it)."""
         return self.steps * self.dt
 
     @property
-    def big(self):
+    def big(self) -> FloatArray:
         """The augmented state (the name used before the stepper; prefer ``state``)."""
         return self.state
 
     @big.setter
-    def big(self, value):
+    def big(self, value: FloatArray) -> None:
         self.state = value
 
     @property
-    def stopped(self):
+    def stopped(self) -> bool:
         """True after a capsize or divergence (until :meth:`reset`)."""
         return self.status in STOPPED
 
-    def parts(self):
+    def parts(self) -> tuple[FloatArray, FloatArray, FloatArray]:
         """(pose, model state x, contact loads z) of the current state (numpy views)."""
         return self.layout.split(self.state)
 
     # --- inputs ---------------------------------------------------------------------------
-    def set_input(self, which, value):
+    def set_input(self, which: int, value: float) -> bool:
         """Take a steering torque (N m, which 0), drive force (N, 1) or lean torque (N m, 2).
 
         Returns False when the value is dropped.
@@ -206,7 +225,7 @@ class Stepper:
         self.input_time[which] = self.t
         return True
 
-    def decay_stale_inputs(self, timeout, elapsed):
+    def decay_stale_inputs(self, timeout: float, elapsed: float) -> list[str]:
         """Decay towards zero each input last taken more than ``timeout`` s of sim time ago.
 
         An input that was never taken (the trim's) is held. Each call scales a stale input by
@@ -218,7 +237,7 @@ class Stepper:
         list of str
             Names of the stale inputs (empty when ``timeout`` <= 0: no timeout).
         """
-        stale = []
+        stale: list[str] = []
         if timeout <= 0:
             return stale
         for i, name in enumerate(INPUT_NAMES[:self.model.nu]):
@@ -231,7 +250,7 @@ class Stepper:
         return stale
 
     # --- integration ----------------------------------------------------------------------
-    def advance(self, inputs=None, steps=None):
+    def advance(self, inputs: ArrayLike | None = None, steps: int | None = None) -> FloatArray:
         """Integrate one chunk and apply the stop rules after every step.
 
         Parameters
@@ -277,14 +296,14 @@ class Stepper:
                 return out[:, :k + 1].T
         return out[:, :count].T
 
-    def _all_pass(self, states, residuals):
+    def _all_pass(self, states: FloatArray, residuals: FloatArray) -> bool:
         """Return True when no step of ``states`` (size x n) breaks a stop rule (NaN fails)."""
         return bool(np.all(np.isfinite(states))
                     and (not self.model.nz or np.all(residuals < self._load_tolerance))
                     and np.all(np.abs(states[self._idelta]) <= self.max_steer)
                     and np.all(np.abs(states[self._iphi]) <= self.max_roll))
 
-    def _divergence(self, state, residual):
+    def _divergence(self, state: FloatArray, residual: float) -> str:
         """Reason the step to ``state`` is rejected (rules 1 and 2), or ''."""
         t = (self.steps + 1) * self.dt
         if not np.all(np.isfinite(state)):
@@ -294,7 +313,7 @@ class Stepper:
             return f'contact loads stopped converging at t = {t:.4f} s (residual {residual:.3g} N)'
         return ''
 
-    def _limit_passed(self, state):
+    def _limit_passed(self, state: FloatArray) -> tuple[str, str]:
         """(status, reason) when the kept ``state`` passes a limit (rules 3 and 4), or ('', '')."""
         steer, roll = abs(state[self._idelta]), abs(state[self._iphi])
         if steer > self.max_steer:
@@ -304,7 +323,7 @@ class Stepper:
             return 'capsized', f'|roll| {roll:.3f} rad > {self.max_roll} rad at t = {self.t:.4f} s'
         return '', ''
 
-    def _event_passed(self, state):
+    def _event_passed(self, state: FloatArray) -> tuple[str, str]:
         """Record the sign changes of the events at the kept ``state``; (status, reason)."""
         values = [float(event(self.t, state)) for event in self.events]
         previous, self._event_values = self._event_values, values
@@ -321,27 +340,30 @@ class Stepper:
         return '', ''
 
     # --- outputs --------------------------------------------------------------------------
-    def outputs(self):
+    def outputs(self) -> dict[str, Any]:
         """Named model outputs (tyre forces, q_full...) at the current state and inputs."""
         _pose, x, z = self.parts()
         return self.model.outputs(x, z if self.model.nz else None, self.u)
 
-    def joints(self, outputs=None, floating_base=True):
+    def joints(self, outputs: dict[str, Any] | None = None,
+               floating_base: bool = True) -> tuple[list[str], FloatArray, FloatArray]:
         """Return (names, positions, velocities) of the coordinates (see :func:`joint_values`)."""
         return joint_values(self.model, self.layout, self.state,
                             outputs if outputs is not None else self.outputs(), floating_base)
 
-    def value(self, name):
+    def value(self, name: str) -> float:
         """Return the current value of a model state by name."""
         return float(self.parts()[1][self.model.index(name)])
 
-    def speed(self):
+    def speed(self) -> float:
         """Speed of the rear contact (m/s)."""
         return math.hypot(self.value('u'), self.value('v'))
 
 
-def straight_stepper(model, speed, dt, *, chunk=100, compiled=False, max_roll=1.2,
-                     max_steer=1.2, limits=(MAX_TORQUE, MAX_FORCE), method='rk4'):
+def straight_stepper(model: 'Model', speed: float, dt: float, *, chunk: int = 100,
+                     compiled: bool = False, max_roll: float = 1.2, max_steer: float = 1.2,
+                     limits: Sequence[float] = (MAX_TORQUE, MAX_FORCE),
+                     method: str = 'rk4') -> Stepper:
     """Return a :class:`Stepper` started at the straight-running trim at ``speed`` (m/s).
 
     The trim (:func:`mp3_sim.trim.straight`) is kept as ``stepper.trim``. Raises

@@ -14,16 +14,30 @@ with step halving. Convergence needs both a small step and a small residual (doc
 """
 
 import math
+from collections.abc import Callable, Iterable, Sequence
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.errors import InputError
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+    from mp3_sim.state_space import Linearization
+
+#: A float array (states, loads, inputs, Jacobians).
+FloatArray = NDArray[np.float64]
+#: The DAE Jacobians of :meth:`mp3_sim.model.Model.jacobians`: f_x, f_z, g_x, g_z, f_u, g_u.
+Jacobians = tuple[FloatArray, ...]
 
 
 class TrimResult:
     """One steady state: the state, loads, inputs, residual norm and whether it converged."""
 
-    def __init__(self, model, speed, radius, x, z, u, residual, converged, iterations):
+    def __init__(self, model: 'Model', speed: float, radius: float, x: FloatArray,
+                 z: FloatArray, u: FloatArray, residual: float, converged: bool,
+                 iterations: int) -> None:
         """Store the operating point (SI units)."""
         self.model = model
         self.speed = speed
@@ -32,37 +46,37 @@ class TrimResult:
         self.residual = residual
         self.converged = converged
         self.iterations = iterations
-        self._jacobians = None
+        self._jacobians: Jacobians | None = None
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         """Speed, radius, roll, steer, and whether it converged."""
         return (f'TrimResult({self.model.name}, {self.speed:g} m/s, R = {self.radius:g} m: '
                 f'roll {self.value("phi"):.4g} rad, steer {self.value("delta"):.4g} rad, '
                 f'{"converged" if self.converged else "not converged"}, '
                 f'residual {self.residual:.3g})')
 
-    def jacobians(self):
+    def jacobians(self) -> Jacobians:
         """Return the model's DAE Jacobians here (:meth:`Model.jacobians`), evaluated once."""
         if self._jacobians is None:
             self._jacobians = self.model.jacobians(self.x, self.z, self.u)
         return self._jacobians
 
-    def linearize(self):
+    def linearize(self) -> 'Linearization':
         """Return the linearization here, as :meth:`Model.linearize` (cached Jacobians)."""
         return self.model.linearization(self.model.eliminate_loads(self.jacobians()), self.x,
                                         self.z, self.u)
 
-    def value(self, name):
+    def value(self, name: str) -> float:
         """Return a state by name, or 0.0 when the model has no such state."""
         return float(self.x[self.model.index(name)]) if name in self.model.state_names \
             else 0.0
 
     @property
-    def yaw_rate(self):
+    def yaw_rate(self) -> float:
         """Yaw rate r (rad/s)."""
         return self.value('r')
 
-    def row(self):
+    def row(self) -> dict[str, float]:
         """Return the trim CSV fields (the `trim` columns of docs/contracts.md)."""
         m = self.model
         pitch = self.value('theta3') if 'theta3' in m.state_names else \
@@ -79,7 +93,7 @@ CONTRACTION = 0.2   # a reused Jacobian is kept while a full step shrinks the re
 class _Equations:
     """The steady-state equations at one speed and radius; unknowns y = [x, z, u]."""
 
-    def __init__(self, model, speed, radius):
+    def __init__(self, model: 'Model', speed: float, radius: float) -> None:
         """Fix the operating point and what every evaluation needs (indices, weight)."""
         self.model, self.speed, self.radius = model, speed, radius
         self.nx, self.nz = model.nx, model.nz
@@ -87,12 +101,12 @@ class _Equations:
         self.weight = max(model.total_weight(), 1.0)     # contact equations in N / weight
         self.yaw = 0.0 if math.isinf(radius) else speed / radius
 
-    def split(self, y):
+    def split(self, y: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
         """Return the (x, z, u) views of y."""
         nx, nz = self.nx, self.nz
         return y[:nx], y[nx:nx + nz], y[nx + nz:]
 
-    def residual(self, y):
+    def residual(self, y: FloatArray) -> FloatArray:
         """Return [f, g / weight, r - V/R, |(u, v)| - V] at y."""
         x, z, u = self.split(y)
         m = self.model
@@ -101,7 +115,7 @@ class _Equations:
         extra = np.array([x[self.ir] - self.yaw, math.hypot(x[self.iu], x[self.iv]) - self.speed])
         return np.concatenate([f, g / self.weight, extra])
 
-    def jacobian(self, y, blocks=None):
+    def jacobian(self, y: FloatArray, blocks: Sequence[FloatArray] | None = None) -> FloatArray:
         """Return d residual / d y at y, with ``blocks`` (Model.jacobians) given or at y."""
         x, z, u = self.split(y)
         fx, fz, gx, gz, fu, gu = blocks if blocks is not None else \
@@ -123,26 +137,27 @@ class _Equations:
         return jac
 
 
-def _norm(v):
+def _norm(v: FloatArray) -> float:
     """Euclidean norm of a real vector (what numpy.linalg.norm computes, without its checks)."""
     return math.sqrt(v.dot(v))
 
 
-def _linear_solve(jac, rhs):
+def _linear_solve(jac: FloatArray, rhs: FloatArray) -> FloatArray | None:
     """Newton step: LU solve, least squares (minimum norm) if jac is singular, else None."""
     try:
         step = np.linalg.solve(jac, rhs)
         if np.isfinite(step).all():
-            return step
+            return cast(FloatArray, step)
     except np.linalg.LinAlgError:
         pass
     try:
-        return np.linalg.lstsq(jac, rhs, rcond=None)[0]
+        return cast(FloatArray, np.linalg.lstsq(jac, rhs, rcond=None)[0])
     except np.linalg.LinAlgError:
         return None
 
 
-def _line_search(eq, y, step, res, tol):
+def _line_search(eq: _Equations, y: FloatArray, step: FloatArray, res: FloatArray,
+                 tol: float) -> tuple[float, FloatArray, FloatArray]:
     """Damped step: the largest of 1, 1/2, 1/4... that lowers the residual; (lam, y, res)."""
     lam, norm0 = 1.0, _norm(res)
     while lam > 1e-3:
@@ -155,7 +170,8 @@ def _line_search(eq, y, step, res, tol):
     return lam, trial, res_t
 
 
-def _reused_step(eq, y, jac, res, tol):
+def _reused_step(eq: _Equations, y: FloatArray, jac: FloatArray, res: FloatArray,
+                 tol: float) -> tuple[FloatArray, FloatArray, FloatArray] | None:
     """Full step with a reused Jacobian: (step, y, residual), or None if it does not contract."""
     step = _linear_solve(jac, -res)
     if step is None:
@@ -169,7 +185,8 @@ def _reused_step(eq, y, jac, res, tol):
     return None
 
 
-def _polish(eq, y, res, tol):
+def _polish(eq: _Equations, y: FloatArray, res: FloatArray,
+            tol: float) -> tuple[FloatArray, FloatArray]:
     """One exact, undamped Newton step where the residual is above ``tol``; kept if it helps.
 
     A small (chord or damped) step does not mean a small error where the equations are
@@ -189,7 +206,8 @@ def _polish(eq, y, res, tol):
     return y, res
 
 
-def _newton(eq, y, tol, max_iter, blocks=None):
+def _newton(eq: _Equations, y: FloatArray, tol: float, max_iter: int,
+            blocks: Sequence[FloatArray] | None = None) -> TrimResult:
     """Damped Newton from y; with ``blocks`` (a nearby point's Model.jacobians) a chord.
 
     A reused Jacobian (the nearby one, then the last one evaluated) gives a full step that
@@ -198,7 +216,8 @@ def _newton(eq, y, tol, max_iter, blocks=None):
     """
     reuse = blocks is not None
     res = eq.residual(y)
-    jac = eq.jacobian(y, blocks) if reuse else None
+    jac: FloatArray | None = eq.jacobian(y, blocks) if reuse else None
+    step: FloatArray | None
     for it in range(1, max_iter + 1):
         done = _reused_step(eq, y, jac, res, tol) if jac is not None else None
         if done is not None:
@@ -221,7 +240,7 @@ def _newton(eq, y, tol, max_iter, blocks=None):
                       False, max_iter)
 
 
-def steady_state_jacobian(result):
+def steady_state_jacobian(result: TrimResult) -> tuple[FloatArray, float]:
     """Return (d residual / d y, W) of the steady-state equations at a TrimResult.
 
     y = [x, z, u]; the residual is [f, g / W, r - V/R, |(u, v)| - V] with W the vehicle's
@@ -233,13 +252,15 @@ def steady_state_jacobian(result):
     return eq.jacobian(y, result.jacobians()), eq.weight
 
 
-def newton(model, speed, radius, x, z, u, *, tol=1e-9, max_iter=40):
+def newton(model: 'Model', speed: float, radius: float, x: ArrayLike, z: ArrayLike,
+           u: ArrayLike, *, tol: float = 1e-9, max_iter: int = 40) -> TrimResult:
     """Newton on the steady-state equations from (x, z, u); return a TrimResult."""
     y = np.concatenate([x, z, u]).astype(float)
     return _newton(_Equations(model, speed, radius), y, tol, max_iter)
 
 
-def newton_from(near, speed, radius, x, z, u, *, tol=1e-9, max_iter=40):
+def newton_from(near: TrimResult, speed: float, radius: float, x: ArrayLike, z: ArrayLike,
+                u: ArrayLike, *, tol: float = 1e-9, max_iter: int = 40) -> TrimResult:
     """Newton from (x, z, u) that starts with the Jacobian of the steady state ``near``.
 
     Along a sweep the previous steady state's Jacobian (evaluated once for its
@@ -253,7 +274,7 @@ def newton_from(near, speed, radius, x, z, u, *, tol=1e-9, max_iter=40):
                    blocks=near.jacobians())
 
 
-def scale_rates(model, x, factor):
+def scale_rates(model: 'Model', x: FloatArray, factor: float) -> FloatArray:
     """Copy of ``x`` with u, v, r and the spin rates scaled by ``factor``.
 
     A guess for a neighbouring speed: at fixed path and lean the kinematic rates grow with
@@ -269,7 +290,8 @@ def scale_rates(model, x, factor):
 SETTLE = ('r2', 'theta2', 'theta3', 'theta1', 'theta11', 'theta12', 'z1')
 
 
-def settle(model, x, iterations=30, tol=1e-10):
+def settle(model: 'Model', x: FloatArray, iterations: int = 30,
+           tol: float = 1e-10) -> FloatArray:
     """Let the in-plane positions sag into static equilibrium (compliant models).
 
     The upright guess has undeformed tyres, so the front wheels carry no load and the first
@@ -296,14 +318,15 @@ def settle(model, x, iterations=30, tol=1e-10):
     return x
 
 
-def initial_guess(model, speed):
+def initial_guess(model: 'Model', speed: float) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Upright straight running at ``speed``, sagged into static equilibrium, zero inputs."""
     x = settle(model, model.straight_state(speed))
     z = model.solve_z(x) if model.nz else np.zeros(0)
     return x, z, np.zeros(2)
 
 
-def straight(model, speed, *, start=None):
+def straight(model: 'Model', speed: float, *,
+             start: tuple[FloatArray, FloatArray, FloatArray] | None = None) -> TrimResult:
     """Steady straight running at ``speed`` (m/s)."""
     x, z, u = start if start is not None else initial_guess(model, speed)
     x = x.copy()
@@ -311,7 +334,8 @@ def straight(model, speed, *, start=None):
     return newton(model, speed, math.inf, x, z, u)
 
 
-def sweep(model, speeds, radius=math.inf, *, progress=None):
+def sweep(model: 'Model', speeds: Iterable[float], radius: float = math.inf, *,
+          progress: Callable[[TrimResult], Any] | None = None) -> list[TrimResult]:
     """Steady states at each speed (list of TrimResult), by continuation.
 
     Straight running (radius inf) continues in speed. A turn first continues in yaw rate from
@@ -324,7 +348,7 @@ def sweep(model, speeds, radius=math.inf, *, progress=None):
         raise InputError('no speeds given')
     if radius == 0 or (not math.isinf(radius) and abs(radius) < 1.0):
         raise InputError(f'radius {radius} m: use |R| >= 1 m, or inf for straight running')
-    out = []
+    out: list[TrimResult] = []
     first = straight(model, speeds[0])
     if not first.converged:
         first = _continue_speed(model, first, 0.5 * speeds[0], speeds[0], math.inf)
@@ -341,7 +365,8 @@ def sweep(model, speeds, radius=math.inf, *, progress=None):
     return out
 
 
-def _continue_speed(model, start, v0, v1, radius, max_halvings=12):
+def _continue_speed(model: 'Model', start: TrimResult, v0: float, v1: float, radius: float,
+                    max_halvings: int = 12) -> TrimResult:
     """Walk from the steady state ``start`` at v0 to speed v1 on the same radius."""
     cur, v = start, v0
     step = v1 - v0
@@ -365,7 +390,8 @@ def _continue_speed(model, start, v0, v1, radius, max_halvings=12):
                 return newton(model, v1, radius, cur.x, cur.z, cur.u)
 
 
-def _continue_curvature(model, start, speed, radius, steps=8):
+def _continue_curvature(model: 'Model', start: TrimResult, speed: float, radius: float,
+                        steps: int = 8) -> TrimResult:
     """Continuation in yaw rate: curvature from 0 to 1/R at constant speed."""
     cur = start
     k_target = 1.0 / radius

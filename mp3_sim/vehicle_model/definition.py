@@ -76,7 +76,7 @@ class ModelDefinition:
     body_poses: ca.Function     #: (q_full (n,), p) -> (positions (3, nb), rotations (3, 3nb))
     body_properties: ca.Function  #: p -> (masses (nb,), inertias (3, 3nb), wheel radii (nb,))
     #: filled by mp3_sim.model
-    numeric_functions: dict[str, Any] = field(default_factory=dict)
+    numeric_functions: dict[object, Any] = field(default_factory=dict)
 
     @property
     def n_z(self) -> int:
