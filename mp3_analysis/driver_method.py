@@ -83,7 +83,7 @@ def _sample_speeds(v_start: float, v_end: float, speeds: Sequence[float] | None)
     return sorted(float(s) for s in speeds)
 
 
-def _on_path(pose: Sequence[float], radius: float) -> bool:
+def _on_path(pose: Sequence[float] | NDArray[np.float64], radius: float) -> bool:
     """Return True when the rear contact is within 1 % of the circle (0.2 m of a line)."""
     if math.isinf(radius):
         return abs(pose[1]) < 0.2

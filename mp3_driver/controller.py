@@ -63,7 +63,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any, Protocol
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from mp3_sim.errors import InputError
 
@@ -271,7 +271,8 @@ class VirtualDriver:
         return sgn * (abs(r) - d), _wrap(psi - psi_path), 1.0 / r
 
     # ---- the control law -------------------------------------------------------------
-    def command(self, t: float, pose: Sequence[float], x: ArrayLike) -> tuple[float, float]:
+    def command(self, t: float, pose: Sequence[float] | NDArray[np.float64],
+                x: ArrayLike) -> tuple[float, float]:
         """Return (steering torque N m, drive force N) for time ``t`` (s), ``pose`` and state.
 
         ``pose`` = (x, y, psi) of the rear contact (m, m, rad); ``x`` = model state vector.

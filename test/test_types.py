@@ -13,15 +13,22 @@ import sys
 
 from conftest import REPO
 
+
+def _core_modules():
+    """Every module and subpackage of mp3_sim and mp3_driver but their ROS nodes (ros/)."""
+    out = []
+    for package in ('mp3_sim', 'mp3_driver'):
+        for name in sorted(os.listdir(os.path.join(REPO, package))):
+            path = os.path.join(package, name)
+            if name == 'ros':
+                continue
+            if name.endswith('.py') or os.path.isfile(os.path.join(REPO, path, '__init__.py')):
+                out.append(path)
+    return tuple(out)
+
+
 TYPED_MODULES = (
-    'mp3_sim/errors.py', 'mp3_sim/dotted.py', 'mp3_sim/buffered.py', 'mp3_sim/codegen.py',
-    'mp3_sim/spring.py', 'mp3_sim/symbolic.py', 'mp3_sim/multibody.py', 'mp3_sim/visual.py',
-    'mp3_sim/urdf.py', 'mp3_sim/steering_torque.py', 'mp3_sim/modes.py', 'mp3_sim/tyre',
-    'mp3_sim/vehicle_params/__init__.py', 'mp3_sim/vehicle_params/collapse.py',
-    'mp3_sim/vehicle_params/meijaard.py', 'mp3_sim/vehicle_params/schema.py',
-    'mp3_sim/vehicle_params/vehicle.py',
-    'mp3_driver/controller.py', 'mp3_driver/manoeuvre.py', 'mp3_driver/replay.py',
-    'mp3_driver/rider_input.py',
+    *_core_modules(),
     'mp3_analysis/modes', 'mp3_analysis/recording', 'mp3_analysis/validation',
     'mp3_analysis/driver_method.py',
 )
@@ -51,7 +58,11 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
         "lookup({'a': 1}, 3.0)\n"
         'LinearTyre.from_file(42)\n'
         'from mp3_analysis.recording.mcap_log import McapLogger\n'
-        "McapLogger('run.mcap', 1024)\n", encoding='utf-8')
+        "McapLogger('run.mcap', 1024)\n"
+        'from mp3_sim.vehicle_params import load_vehicle\n'
+        'from mp3_sim.model import Model\n'
+        'model = Model(load_vehicle(3))\n'
+        'model.f(model.straight_state(10.0), None, (0.0, 0.0), 0.0)\n', encoding='utf-8')
     env = dict(os.environ, MYPYPATH=REPO)
     res = subprocess.run([sys.executable, '-m', 'mypy', '--cache-dir', CACHE, '--config-file',
                           os.path.join(REPO, 'pyproject.toml'), str(scratch)],
@@ -61,3 +72,8 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
     assert 'wrong_call.py:5: error: Argument 1 to "from_file"' in res.stdout, res.stdout
     # an option past the first argument is keyword-only
     assert 'wrong_call.py:7: error: Too many positional arguments' in res.stdout, res.stdout
+    # the cores mp3_sim and mp3_driver are typed whole: a model from a number, and the
+    # dissipation switch past (x, z, u) given by position
+    assert 'wrong_call.py:10: error: Argument 1 to "load_vehicle"' in res.stdout, res.stdout
+    assert 'wrong_call.py:11: error: Too many positional arguments for "f"' in res.stdout, \
+        res.stdout

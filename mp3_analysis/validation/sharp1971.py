@@ -21,7 +21,7 @@ import csv
 import math
 import os
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import yaml
@@ -82,7 +82,10 @@ def lateral_eigenvalues(model: Model, trim: TrimResult) -> tuple[NDArray[np.comp
     lat = [model.index(n) for n in LATERAL_STATES]
     lon = [i for i in range(model.nx) if i not in lat]
     coupling = max(np.abs(a[np.ix_(lat, lon)]).max(), np.abs(a[np.ix_(lon, lat)]).max())
-    return np.linalg.eigvals(a[np.ix_(lat, lat)]), float(coupling / np.abs(a).max())
+    # numpy returns a real array when every eigenvalue is real; the callers read .real, .imag
+    # and abs, the same on either dtype
+    eigs = cast(NDArray[np.complex128], np.linalg.eigvals(a[np.ix_(lat, lat)]))
+    return eigs, float(coupling / np.abs(a).max())
 
 
 def candidates(eigs: ArrayLike, mode: str) -> NDArray[np.complex128]:
