@@ -17,7 +17,7 @@ an input vector, so overrides never recompile.
 
 import threading
 from collections.abc import Mapping, Sequence
-from typing import Any, Literal, NamedTuple, cast
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple, cast
 
 import casadi as ca
 import numpy as np
@@ -32,7 +32,9 @@ from mp3_sim.state_space import Linearization
 from mp3_sim.tyre_adapter import load_vehicle_tyres
 from mp3_sim.vehicle_model import (CONTACT_EPS, IGNORABLE, VARIANTS, ModelDefinition,
                                    build_model, structure_key)
-from mp3_sim.vehicle_params.vehicle import Vehicle
+
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_params.vehicle import Vehicle
 
 __all__ = ['BodyData', 'Model', 'VARIANTS']
 
@@ -50,7 +52,7 @@ _DEFINITIONS: dict[str, ModelDefinition] = {}     # structure_key -> definition
 _DEFINITIONS_LOCK = threading.Lock()
 
 
-def _definition(vehicle: Vehicle, variant: str, tyres: dict[str, Any]) -> ModelDefinition:
+def _definition(vehicle: 'Vehicle', variant: str, tyres: dict[str, Any]) -> ModelDefinition:
     """Return the symbolic definition of the structure; built only for a new structure.
 
     The key (:func:`mp3_sim.vehicle_model.structure_key`) is computed from the vehicle's layout
@@ -84,7 +86,7 @@ class Model:
     numbers, slower; no compiler needed), 'auto' compiles when a compiler exists.
     """
 
-    def __init__(self, vehicle: Vehicle, variant: str = 'full', *, compiled: Compiled = 'auto',
+    def __init__(self, vehicle: 'Vehicle', variant: str = 'full', *, compiled: Compiled = 'auto',
                  tyres: dict[str, Any] | None = None) -> None:
         """Build the model of a loaded ``vehicle`` in ``variant`` ('full' | 'simplified')."""
         self.vehicle = vehicle

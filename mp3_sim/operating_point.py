@@ -117,6 +117,15 @@ def at_steady_state(model: Model, speed: float, radius: float = math.inf,
     The trim is :func:`mp3_sim.trim.sweep` at one speed (continuation from straight running),
     so the eigenvalues are those of ``mp3-stability eigen`` at that speed. Raises InputError
     when the trim does not converge.
+
+    >>> from mp3_sim.model import Model
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+    >>> op = at_steady_state(model, 10.0)
+    >>> op.trimmed, op.a.shape == (model.nx, model.nx), len(op.modes) == op.eigenvalues.size
+    (True, True, True)
+    >>> sorted({name for name in op.modes} & {'capsize', 'weave', 'wobble'})
+    ['capsize', 'weave', 'wobble']
     """
     if not (math.isfinite(speed) and speed > 0):
         raise InputError(f'{speed!r} m/s: the speed must be > 0', where='speed')

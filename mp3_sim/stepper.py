@@ -368,6 +368,15 @@ def straight_stepper(model: 'Model', speed: float, dt: float, *, chunk: int = 10
 
     The trim (:func:`mp3_sim.trim.straight`) is kept as ``stepper.trim``. Raises
     ``InputError`` (naming ``initial_speed``) when no trim converges at that speed.
+
+    >>> from mp3_sim.model import Model
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+    >>> stepper = straight_stepper(model, 10.0, 1e-3, chunk=50)
+    >>> stepper.advance().shape == (50, stepper.layout.size)     # one chunk of 1 ms steps
+    True
+    >>> stepper.status, round(stepper.t, 12), round(stepper.speed(), 6)
+    ('running', 0.05, 10.0)
     """
     trim = straight(model, speed)
     if not trim.converged:

@@ -327,7 +327,15 @@ def initial_guess(model: 'Model', speed: float) -> tuple[FloatArray, FloatArray,
 
 def straight(model: 'Model', speed: float, *,
              start: tuple[FloatArray, FloatArray, FloatArray] | None = None) -> TrimResult:
-    """Steady straight running at ``speed`` (m/s)."""
+    """Steady straight running at ``speed`` (m/s); ``start`` (x, z, u) replaces the guess.
+
+    >>> from mp3_sim.model import Model
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+    >>> trim = straight(model, 10.0)
+    >>> trim.converged, trim.value('phi'), trim.value('u')      # upright, rad; m/s
+    (True, 0.0, 10.0)
+    """
     x, z, u = start if start is not None else initial_guess(model, speed)
     x = x.copy()
     x[model.index('u')] = speed
@@ -342,6 +350,19 @@ def sweep(model: 'Model', speeds: Iterable[float], radius: float = math.inf, *,
     straight running at the first speed (curvature steps from 0 to 1/R), then in speed; a
     failed step is halved. A point that does not converge is returned with converged=False
     and its residual: the sweep goes on from the last good point.
+
+    A turn's roll is close to the point-mass balance tan(phi) = -V^2 / (g R) (positive roll
+    leans right, R > 0 turns left); the wheels' gyroscopic moments and the mass-centre offsets
+    make the difference:
+
+    >>> from mp3_sim.model import Model
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+    >>> [turn] = sweep(model, [8.0], 20.0)
+    >>> turn.converged, round(turn.yaw_rate, 12)                 # r = V / R, rad/s
+    (True, 0.4)
+    >>> abs(turn.value('phi') / -math.atan(8.0 ** 2 / (9.81 * 20.0)) - 1.0) < 0.02
+    True
     """
     speeds = [float(s) for s in speeds]
     if not speeds:

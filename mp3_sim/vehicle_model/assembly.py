@@ -3,7 +3,7 @@
 """The build pipeline: coordinates -> kinematics -> bodies -> forces -> equations."""
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import casadi as ca
 
@@ -20,7 +20,9 @@ from mp3_sim.vehicle_model.forces import (TyreForces, add_drag, add_rider_inputs
 from mp3_sim.vehicle_model.kinematics import (Coordinates, Kinematics, coordinate_set,
                                               vehicle_kinematics)
 from mp3_sim.vehicle_model.parameters import ParamReader, Params
-from mp3_sim.vehicle_params.vehicle import Vehicle
+
+if TYPE_CHECKING:
+    from mp3_sim.vehicle_params.vehicle import Vehicle
 
 #: Model variants: the paper's 14-DOF ``full`` model (rigid frame, rider fixed), the
 #: ``simplified`` one (locked suspensions, rigid thin tyres) and ``compliant`` (``full`` plus
@@ -32,7 +34,7 @@ VARIANTS = ('full', 'simplified', 'compliant')
 class AssembledSystem:
     """The multibody system of one vehicle and variant, before reduction to x' = f."""
 
-    vehicle: Vehicle       #: the Vehicle it was built from
+    vehicle: 'Vehicle'     #: the Vehicle it was built from
     variant: str           #: 'full' | 'simplified' (the Whipple bicycle is always simplified)
     tyres: dict[str, Any]  #: 'rear', 'front' -> tyre model ('noslip_gain' for Whipple)
     coords: Coordinates    #: :class:`~.kinematics.Coordinates`
@@ -55,7 +57,7 @@ class AssembledSystem:
         return self.variant == 'simplified'
 
 
-def assemble_system(vehicle: Vehicle, variant: str = 'full',
+def assemble_system(vehicle: 'Vehicle', variant: str = 'full',
                     tyres: dict[str, Any] | None = None) -> AssembledSystem:
     """Build the multibody system of ``vehicle`` (kinematics, bodies, forces).
 
@@ -97,12 +99,19 @@ def assemble_system(vehicle: Vehicle, variant: str = 'full',
                            inputs, strokes, tyre_forces)
 
 
-def build_model(vehicle: Vehicle, variant: str = 'full',
+def build_model(vehicle: 'Vehicle', variant: str = 'full',
                 tyres: dict[str, Any] | None = None) -> ModelDefinition:
     """Build the symbolic model (:class:`ModelDefinition`) of ``vehicle`` in ``variant``.
 
     Parameters are as :func:`assemble_system`; the result holds no numbers (they are the
     parameter input ``p``, read by ``definition.param.values(vehicle, tyres)``).
+
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> definition = build_model(load_vehicle('scooter_2w'), 'simplified')
+    >>> definition.architecture, definition.z_names    # rigid contacts: their normal loads
+    ('two_wheeler', ['rear.fz', 'front.fz'])
+    >>> definition.f.size1_out(0) == len(definition.state_names)
+    True
     """
     return model_definition(assemble_system(vehicle, variant, tyres))
 

@@ -48,6 +48,12 @@ def load_vehicle(name_or_path: str | os.PathLike[str],
     ``name_or_path``: a shipped vehicle's name (``'mp3'`` -> ``config/vehicles/mp3.yaml``) or
     a path to a file in our schema (``SCHEMA.md``) or in the Meijaard 2007 format.
     ``overrides``: see :meth:`Vehicle.with_overrides`. Raises InputError on bad input.
+
+    >>> mp3 = load_vehicle('mp3')
+    >>> mp3.name, mp3.architecture, mp3.get('rider.mass')     # SI units: kg
+    ('mp3', 'three_wheeler', 75.0)
+    >>> load_vehicle('mp3', {'rider.mass': 95.0}).get('rider.mass')
+    95.0
     """
     path = resolve_vehicle_path(name_or_path)
     raw = read_yaml(path)
