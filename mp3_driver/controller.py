@@ -193,7 +193,7 @@ class VirtualDriver:
         self.reset()
 
     # ---- targets -------------------------------------------------------------------
-    def set_target(self, speed: float | None = None, radius: float | None = None,
+    def set_target(self, speed: float | None = None, radius: float | None = None, *,
                    acceleration: float | None = None) -> None:
         """Change the target speed (m/s), path radius (m) and/or ramp acceleration (m/s^2).
 

@@ -127,12 +127,12 @@ class RiderInput:
         self.outputs = 0
 
     # --- inputs ---------------------------------------------------------------------------
-    def set_live(self, torque: float | None = None, force: float | None = None,
+    def set_live(self, torque: float | None = None, force: float | None = None, *,
                  now: float = 0.0) -> bool:
         """Take a live sample (either channel may be None: unchanged); False if dropped."""
         return self.live.update(torque, force, now)
 
-    def set_driver(self, torque: float | None = None, force: float | None = None,
+    def set_driver(self, torque: float | None = None, force: float | None = None, *,
                    now: float = 0.0) -> bool:
         """Take the virtual driver's output (mode ``add``); False if dropped as non-finite."""
         return self.driver.update(torque, force, now)

@@ -214,7 +214,7 @@ class System:
         self.add_generalized_force(jacobian_t @ torque, kind)
         self._record_split(jacobian_t, parts, kind)
 
-    def add_stroke_force(self, stroke: SX, spring: SX = 0, damper: SX = 0,
+    def add_stroke_force(self, stroke: SX, spring: SX = 0, damper: SX = 0, *,
                          tag: str | None = None) -> None:
         """Add a force resisting the growth of the scalar ``stroke`` (m or rad).
 

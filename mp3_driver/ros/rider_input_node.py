@@ -151,7 +151,7 @@ class RiderInputNode(Node):
     def on_wrench(self, msg):
         """Take a live WrenchStamped: torque.z steering torque, force.x drive force."""
         w = msg.wrench
-        self._count(self.core.set_live(w.torque.z, w.force.x, self._now()))
+        self._count(self.core.set_live(w.torque.z, w.force.x, now=self._now()))
 
     def on_torque(self, msg):
         """Take a live steering torque (N m)."""
