@@ -39,7 +39,7 @@ def run(args) -> int:
     names = [n.strip() for n in args.parameters.split(',') if n.strip()]
     speeds, radius = parse_speeds(args.speeds), parse_radius(args.radius)
     model = load_model(args)
-    _sweep, modes, critical = sensitivities(model, speeds, radius, names or None)
+    _sweep, modes, critical = sensitivities(model, speeds, radius, names=names or None)
     if args.out is None:
         write_rows(modes, MODE_FIELDS, args.format)
         return 0

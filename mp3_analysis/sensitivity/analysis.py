@@ -10,13 +10,18 @@ raw and range-scaled.
 """
 
 import math
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
-from mp3_analysis.sensitivity.exact import eigenpair, eigenvalue_derivatives, trim_derivatives
-from mp3_analysis.sensitivity.keys import data_jacobian, select_ranges
+from mp3_analysis.sensitivity.exact import (Eigenpair, TrimDerivatives, eigenpair,
+                                            eigenvalue_derivatives, trim_derivatives)
+from mp3_analysis.sensitivity.keys import RangedKey, data_jacobian, select_ranges
 from mp3_analysis.modes.sweep import EigenSweep
-from mp3_sim.trim import newton
+from mp3_sim.model import Model
+from mp3_sim.trim import TrimResult, newton
 
 MODES = ('capsize', 'weave', 'wobble')
 MODE_FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'mode', 're', 'im', 'separation',
@@ -25,20 +30,26 @@ MODE_FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'mode', 're', 'im', 
 CRITICAL_FIELDS = ['vehicle', 'model', 'radius_m', 'mode', 'direction', 'speed_mps',
                    'dre_dv', 'parameter', 'unit', 'low', 'high', 'dv_dp', 'dv_scaled']
 
+#: One output row: field name -> value (the fields of :data:`MODE_FIELDS` or
+#: :data:`CRITICAL_FIELDS`).
+Row = dict[str, Any]
 
-def _key_derivatives(d_p, keys):
+
+def _key_derivatives(d_p: NDArray[np.complex128], keys: Sequence[RangedKey]
+                     ) -> NDArray[np.complex128]:
     """Return d lambda / d key (complex, one per key) from d lambda / dp and the data map."""
     return np.array([d_p @ k.dp for k in keys])
 
 
-def mode_rows(sweep, keys, modes=MODES):
+def mode_rows(sweep: EigenSweep, keys: Sequence[RangedKey], *,
+              modes: Sequence[str] = MODES) -> list[Row]:
     """One row per speed, named mode and key (fields :data:`MODE_FIELDS`)."""
-    out = []
+    out: list[Row] = []
     for k, trim in enumerate(sweep.trims):
         if not trim.converged:
             continue
         a, _b = trim.linearize()
-        moves = None
+        moves: TrimDerivatives | None = None
         for mode in modes:
             series = sweep.mode_series(mode)
             if series is None:
@@ -58,17 +69,18 @@ def mode_rows(sweep, keys, modes=MODES):
     return out
 
 
-def _head(sweep):
+def _head(sweep: EigenSweep) -> Row:
     model = sweep.model
     return {'vehicle': model.vehicle.name, 'model': model.variant,
             'radius_m': float(sweep.radius)}
 
 
-def _key_fields(key):
+def _key_fields(key: RangedKey) -> Row:
     return {'parameter': key.key, 'unit': key.unit, 'low': key.low, 'high': key.high}
 
 
-def critical_point(sweep, crossing):
+def critical_point(sweep: EigenSweep, crossing: Mapping[str, Any]
+                   ) -> tuple[TrimResult, Eigenpair]:
     """Steady state and eigenpair at a crossing of :meth:`EigenSweep.crossings`."""
     v = crossing['speed_mps']
     near = min(sweep.trims, key=lambda t: abs(t.speed - v))
@@ -78,9 +90,10 @@ def critical_point(sweep, crossing):
     return trim, eigenpair(a, target)
 
 
-def critical_rows(sweep, keys, modes=MODES):
+def critical_rows(sweep: EigenSweep, keys: Sequence[RangedKey], *,
+                  modes: Sequence[str] = MODES) -> list[Row]:
     """One row per critical speed of a named branch and key (fields :data:`CRITICAL_FIELDS`)."""
-    out = []
+    out: list[Row] = []
     for crossing in sweep.crossings(modes):
         trim, pair = critical_point(sweep, crossing)
         if not trim.converged:
@@ -96,7 +109,9 @@ def critical_rows(sweep, keys, modes=MODES):
     return out
 
 
-def sensitivities(model, speeds, radius=math.inf, names=None):
+def sensitivities(model: Model, speeds: Sequence[float], radius: float = math.inf, *,
+                  names: Sequence[str] | None = None
+                  ) -> tuple[EigenSweep, list[Row], list[Row]]:
     """Run the sweep and both row sets: (sweep, mode rows, critical rows).
 
     ``names``: the ranged keys to differentiate by (default every ranged key of the vehicle).

@@ -24,13 +24,15 @@ from typing import NamedTuple
 import casadi as ca
 import numpy as np
 import scipy.linalg
+from numpy.typing import NDArray
 
-from mp3_sim.trim import steady_state_jacobian
+from mp3_sim.model import Model
+from mp3_sim.trim import TrimResult, steady_state_jacobian
 
 _CACHE_KEY = 'eigen_sensitivity'
 
 
-def _bilinear(f, g, x, z, a, c):
+def _bilinear(f: ca.SX, g: ca.SX, x: ca.SX, z: ca.SX, a: ca.SX, c: ca.SX) -> ca.SX:
     """a^T A c with A = f_x - f_z g_z^-1 g_x, from directional derivatives (SX)."""
     value = ca.dot(a, ca.jtimes(f, x, c))
     if z.numel():
@@ -40,7 +42,7 @@ def _bilinear(f, g, x, z, a, c):
     return value
 
 
-def _functions(model):
+def _functions(model: Model) -> tuple[ca.Function, ca.Function]:
     """CasADi functions of the definition (built once per structure, then shared)."""
     cache = model.definition.numeric_functions
     if _CACHE_KEY in cache:
@@ -63,12 +65,12 @@ class Eigenpair(NamedTuple):
     """One eigenvalue of A with its right and left eigenvectors (A v = l v, w^H A = l w^H)."""
 
     value: complex
-    right: np.ndarray
-    left: np.ndarray
+    right: NDArray[np.complex128]
+    left: NDArray[np.complex128]
     separation: float     #: distance to the nearest other eigenvalue (1/s)
 
 
-def eigenpair(a, target):
+def eigenpair(a: NDArray[np.float64], target: complex) -> Eigenpair:
     """Return the :class:`Eigenpair` of ``a`` (n, n) whose eigenvalue is nearest ``target``."""
     lam, left, right = scipy.linalg.eig(a, left=True, right=True)
     i = int(np.argmin(np.abs(lam - target)))
@@ -80,11 +82,11 @@ def eigenpair(a, target):
 class TrimDerivatives(NamedTuple):
     """How a steady state moves: dy/dp (ny, np) and dy/dV (ny,), y = [x, z, u]."""
 
-    dy_dp: np.ndarray
-    dy_dv: np.ndarray
+    dy_dp: NDArray[np.float64]
+    dy_dv: NDArray[np.float64]
 
 
-def trim_derivatives(trim):
+def trim_derivatives(trim: TrimResult) -> TrimDerivatives:
     """Implicit-function theorem on the steady-state equations at ``trim`` (a TrimResult).
 
     R_y dy = -R_p dp - R_V dV; R_p is [f_p; g_p / W; 0; 0] (the contact rows are scaled by the
@@ -105,7 +107,9 @@ def trim_derivatives(trim):
     return TrimDerivatives(dy[:, :-1], dy[:, -1])
 
 
-def eigenvalue_derivatives(trim, pair, moves=None):
+def eigenvalue_derivatives(trim: TrimResult, pair: Eigenpair,
+                           moves: TrimDerivatives | None = None
+                           ) -> tuple[NDArray[np.complex128], complex]:
     """Return d lambda/dp (np,) and d lambda/dV of the eigenvalue ``pair`` at steady ``trim``.
 
     Parameters
@@ -121,6 +125,33 @@ def eigenvalue_derivatives(trim, pair, moves=None):
     -------
     (numpy.ndarray (np,) complex, complex)
         1/s per unit of each entry of p, and 1/s per m/s.
+
+    Examples
+    --------
+    The benchmark bicycle's weave at 5 m/s (Meijaard et al. 2007, Table 2:
+    -0.775341882 + 4.46486771j 1/s); its speed derivative against a fourth-order central
+    difference of the eigenvalue itself (h = 0.1 m/s, steady states solved again; the
+    difference's truncation is about 1e-5 1/s per m/s):
+
+    >>> from mp3_sim.model import Model
+    >>> from mp3_sim.trim import newton, straight
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> bike = Model(load_vehicle('benchmark_bicycle'), 'simplified', compiled=False)
+    >>> trim = straight(bike, 5.0)
+    >>> pair = eigenpair(trim.linearize()[0], -0.775 + 4.465j)
+    >>> print(f'{pair.value:.5f}')
+    -0.77534+4.46487j
+    >>> d_p, d_v = eigenvalue_derivatives(trim, pair)
+    >>> d_p.shape == bike.p.shape
+    True
+    >>> def weave(v):
+    ...     t = newton(bike, v, math.inf, trim.x, trim.z, trim.u, tol=1e-14)
+    ...     lam = np.linalg.eigvals(t.linearize()[0])
+    ...     return lam[np.argmin(np.abs(lam - pair.value))]
+    >>> lam = {s: weave(5.0 + 0.1 * s) for s in (-2, -1, 1, 2)}
+    >>> fd = (8 * (lam[1] - lam[-1]) - (lam[2] - lam[-2])) / (12 * 0.1)
+    >>> print(f'{d_v:.4f}', abs(fd - d_v) < 2e-5)
+    -0.8911+1.4705j True
     """
     model = trim.model
     moves = moves or trim_derivatives(trim)

@@ -3,6 +3,8 @@
 """Tornado figures: the ten largest range-scaled effects on each critical speed."""
 
 import os
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import matplotlib
 
@@ -12,7 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend choice)
 TOP = 10
 
 
-def tornado(rows, path, top=TOP):
+def tornado(rows: Sequence[Mapping[str, Any]], path: str, *, top: int = TOP) -> str:
     """Draw the ``top`` largest |dv*/dp x (high - low)| of one critical speed into ``path``.
 
     ``rows`` are the critical rows of one crossing (:func:`.analysis.critical_rows`); a bar is
@@ -38,9 +40,9 @@ def tornado(rows, path, top=TOP):
     return path
 
 
-def tornado_figures(critical, folder):
+def tornado_figures(critical: Sequence[Mapping[str, Any]], folder: str) -> list[str]:
     """One tornado per critical speed of ``critical`` rows; return the file paths."""
-    groups = {}
+    groups: dict[tuple[Any, ...], list[Mapping[str, Any]]] = {}
     for r in critical:
         groups.setdefault((r['vehicle'], r['model'], r['radius_m'], r['mode'], r['direction'],
                            r['speed_mps']), []).append(r)

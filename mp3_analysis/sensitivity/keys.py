@@ -13,13 +13,18 @@ refuses a key whose map is not. A key that changes the model's structure (a new 
 body appearing) has no derivative and is refused too.
 """
 
+from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_sim.errors import InputError
+from mp3_sim.model import Model
+from mp3_sim.parameter_ranges import ParameterRange
 from mp3_sim.tyre_adapter import load_vehicle_tyres
 from mp3_sim.vehicle_model import structure_key
+from mp3_sim.vehicle_params.vehicle import Vehicle
 
 #: Step of the data-map difference, as a share of the key's range.
 STEP = 1e-3
@@ -35,14 +40,22 @@ class RangedKey(NamedTuple):
     low: float
     high: float
     unit: str
-    dp: np.ndarray        #: (np,) d p / d key
+    dp: NDArray[np.float64]        #: (np,) d p / d key
 
 
-def select_ranges(vehicle, names=None):
+def select_ranges(vehicle: Vehicle, names: Sequence[str] | None = None
+                  ) -> list[ParameterRange]:
     """Return the vehicle's parameter ranges, all or the ``names`` given (InputError if unknown).
 
     A range with low == high (a published value without spread) is skipped when all are asked
     for and refused when named (an empty range scales nothing).
+
+    Examples
+    --------
+    >>> from mp3_sim.vehicle_params import load_vehicle
+    >>> [(r.key, r.low, r.high, r.unit) for r in select_ranges(load_vehicle('mp3'),
+    ...                                                         ['steering.trail'])]
+    [('steering.trail', 0.065, 0.105, 'm')]
     """
     ranges = list(vehicle.parameter_ranges())
     if not names:
@@ -63,7 +76,8 @@ def select_ranges(vehicle, names=None):
     return out
 
 
-def _p_of(model, vehicle, key, value, where):
+def _p_of(model: Model, vehicle: Vehicle, key: str, value: float, where: str
+          ) -> NDArray[np.float64]:
     moved = vehicle.with_overrides({key: float(value)})
     tyres = load_vehicle_tyres(moved)
     if structure_key(moved, model.variant, tyres) != where:
@@ -72,7 +86,7 @@ def _p_of(model, vehicle, key, value, where):
     return model.definition.param.values(moved, tyres)
 
 
-def data_jacobian(model, ranges):
+def data_jacobian(model: Model, ranges: Sequence[ParameterRange]) -> list[RangedKey]:
     """Return a :class:`RangedKey` per range: the slope dp/d(key) of the data map at nominal.
 
     Raises InputError for a key that changes the structure or whose map is not affine.
