@@ -6,11 +6,17 @@
 [--starts K] [--workers K | --scheduler ADDRESS] [--max-iter N] --out DIR`` (docs/contracts.md).
 """
 
+import argparse
 import json
 import os
 import sys
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
+
+from mp3_analysis.cli.common import SubParsers
 
 from mp3_analysis.calibration.margins import ALL_CLAIMS, CONSTRAINED
 from mp3_analysis.calibration.problem import VEHICLES, Problem
@@ -30,7 +36,7 @@ FRAMING = (
     'and steering damping enter as listed in the table, with their measured sizes.')
 
 
-def explanation(drivers):
+def explanation(drivers: Sequence[tuple[str, float]]) -> str:
     """Return the physical reading of the weave drivers, from their measured signs and sizes."""
     if not drivers:
         return FRAMING
@@ -43,7 +49,7 @@ def explanation(drivers):
             f'Re lambda by at most {total:.2f} 1/s to first order.')
 
 
-def add_parser(sub):
+def add_parser(sub: SubParsers) -> None:
     """Add the `calibrate` parser."""
     p = sub.add_parser('calibrate', help="the most plausible pair for which the paper's "
                                          'conclusions hold (exact gradients, SLSQP)')
@@ -69,7 +75,7 @@ def add_parser(sub):
 register = add_parser
 
 
-def _claims(text):
+def _claims(text: str) -> list[str]:
     claims = [c.strip() for c in text.split(',') if c.strip()]
     bad = [c for c in claims if c not in ALL_CLAIMS]
     if bad or not claims:
@@ -78,7 +84,7 @@ def _claims(text):
     return claims
 
 
-def _first_point(problem, path):
+def _first_point(problem: Problem, path: str) -> NDArray[np.float64]:
     """Return the point ``u`` of an earlier calibration.json (InputError if it misfits)."""
     try:
         with open(path, encoding='utf-8') as fh:
@@ -90,30 +96,32 @@ def _first_point(problem, path):
     return u
 
 
-def _solve_all(problem, count, seed, max_iter, args):
+def _solve_all(problem: Problem, count: int, seed: int, max_iter: int,
+               args: argparse.Namespace) -> dict[str, Any]:
     points = starts(problem, count, seed)
     if getattr(args, 'start', None):
         points[0] = _first_point(problem, args.start)
     if count > 1 and (args.workers or args.scheduler):
         from mp3_analysis.robustness import cluster
-        client, local = cluster.open_client(args.workers, args.scheduler, 10.0, ':0')
+        client, local = cluster.open_client(args.workers, args.scheduler, timeout=10.0,
+                                            dashboard=':0')
         try:
-            futures = client.map(lambda s: solve_from(problem, s, max_iter), points)
+            futures = client.map(lambda s: solve_from(problem, s, max_iter=max_iter), points)
             results = client.gather(futures)
         finally:
             client.close()
             if local is not None:
                 local.close()
     else:
-        results = [solve_from(problem, s, max_iter) for s in points]
+        results = [solve_from(problem, s, max_iter=max_iter) for s in points]
 
-    def badness(r):
+    def badness(r: Mapping[str, Any]) -> tuple[bool, float, float]:
         worst = min(min(r['margins'].values()), 0.0)
         return (worst < 0, -worst, r['distance'])
     return min(results, key=badness)
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     """Calibrate, verify with the study's checks, write files and report; exit code."""
     if tuple(v.strip() for v in args.vehicles.split(',')) != VEHICLES:
         raise InputError('--vehicles: calibrate compares the pair mp3,scooter_2w')
@@ -123,7 +131,7 @@ def run(args) -> int:
     names = [n.strip() for n in args.parameters.split(',') if n.strip()] or None
     constrained = [c for c in claims if c in CONSTRAINED]
     compiled = False if getattr(args, 'vm', False) else 'auto'
-    problem = Problem(constrained, names, compiled=compiled)
+    problem = Problem(constrained, names=names, compiled=compiled)
     nominal, grads0 = problem.evaluate(problem.u0)
     best = _solve_all(problem, args.starts, args.seed, args.max_iter, args)
     verdict, _found = study_verdict(problem, best['u'])
@@ -142,7 +150,7 @@ def run(args) -> int:
     return 0
 
 
-def weave_crossing(problem, u):
+def weave_crossing(problem: Problem, u: NDArray[np.float64]) -> tuple[float, float] | None:
     """First destabilising crossing (speed m/s, frequency Hz) of scooter_2w's 'weave' branch.
 
     On the study's grid, as the study's C2 check sees it; None without one. A frequency of 0
@@ -155,7 +163,9 @@ def weave_crossing(problem, u):
     return None if first is None else (first['speed_mps'], first['freq_hz'])
 
 
-def _feasible(cid, constrained, holds, bind, result, crossing=None):
+def _feasible(cid: str, constrained: Sequence[str], holds: bool | None,
+              bind: Mapping[str, Mapping[str, Any]], result: Mapping[str, Any],
+              crossing: tuple[float, float] | None = None) -> str:
     if cid == 'C2' and holds and crossing is not None and crossing[1] < 0.1:
         return (f'no: the study check holds only by naming (the branch named weave '
                 f'destabilises at {crossing[0]:.2f} m/s as a real root, {crossing[1]:.2f} Hz); '
@@ -170,7 +180,10 @@ def _feasible(cid, constrained, holds, bind, result, crossing=None):
     return 'no: the bounds bind'
 
 
-def _summary(problem, claims, constrained, nominal, best, verdict, nominal_verdict, count):
+def _summary(problem: Problem, claims: Sequence[str], constrained: Sequence[str],
+             nominal: Mapping[str, float], best: Mapping[str, Any],
+             verdict: Mapping[str, bool | None], nominal_verdict: Mapping[str, bool | None],
+             count: int) -> dict[str, Any]:
     bind = binding(problem, best)
     crossing = weave_crossing(problem, best['u']) if verdict.get('C2') else None
     rows = []

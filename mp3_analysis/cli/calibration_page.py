@@ -13,6 +13,7 @@ import json
 import os
 
 from mp3_analysis.cli import calibrate as cli
+from mp3_analysis.study import Study
 
 #: Shared by mp3 and scooter_2w (one column each): rear-tyre cornering stiffness, mass
 #: distribution, rider height, steering geometry and damping (the sensitivity page's leaders).
@@ -20,7 +21,7 @@ PARAMETERS = ('rear_wheel.tyre.lateral.pKy1', 'wheelbase', 'rear_unit.mass', 'ri
               'main_body.com.x', 'steering.damping', 'steering.trail', 'steering.caster')
 
 
-def study_page(st, max_iter=10):
+def study_page(st: Study, *, max_iter: int = 10) -> tuple[str, str]:
     """Return ``(title, markdown)``; runs the quick calibration (left out of a quick study)."""
     title = "Calibration: a plausible pair for the paper's conclusions?"
     if st.quick:

@@ -2,20 +2,27 @@
 # SPDX-License-Identifier: Apache-2.0
 """Options shared by the analysis sub-commands: vehicle, model variant, speeds, radius, --set."""
 
+import argparse
 import csv
 import json
 import math
 import sys
+from collections.abc import Mapping, Sequence
+from typing import IO, Any, TypeAlias
 
 import numpy as np
 from tqdm import tqdm
 
 from mp3_sim.errors import InputError
 from mp3_sim.model import Model, VARIANTS
+from mp3_sim.trim import TrimResult
 from mp3_sim.vehicle_params import load_vehicle
 
+#: What ``register(sub)`` of a sub-command module receives (``add_subparsers()``).
+SubParsers: TypeAlias = 'argparse._SubParsersAction[argparse.ArgumentParser]'
 
-def parse_speeds(spec):
+
+def parse_speeds(spec: object) -> list[float]:
     """Parse SPEC: ``a:b:step`` (inclusive of b) or a comma list; m/s, all > 0."""
     text = str(spec).strip()
     try:
@@ -38,7 +45,7 @@ def parse_speeds(spec):
     return [float(v) for v in vals]
 
 
-def parse_radius(text):
+def parse_radius(text: str | None) -> float:
     """Parse a turn radius in m: inf (or absent) = straight, R > 0 left, R < 0 right."""
     if text is None:
         return math.inf
@@ -51,7 +58,8 @@ def parse_radius(text):
     return abs(r) if math.isinf(r) else r
 
 
-def add_vehicle_args(p, speeds_default='1:50:1', radius=True):
+def add_vehicle_args(p: argparse.ArgumentParser, *, speeds_default: str = '1:50:1',
+                     radius: bool = True) -> None:
     """Add VEHICLE, --model, --speeds, --radius, --set and --format."""
     p.add_argument('vehicle', help='shipped vehicle name (mp3, scooter_2w, ...) or a YAML path')
     add_model_arg(p, 'simplified')
@@ -65,7 +73,7 @@ def add_vehicle_args(p, speeds_default='1:50:1', radius=True):
     add_compile_arg(p)
 
 
-def add_compile_arg(p):
+def add_compile_arg(p: argparse.ArgumentParser) -> None:
     """Add --no-compile (the CasADi virtual machine even where a C compiler exists)."""
     p.add_argument('--no-compile', action='store_true',
                    help='use the CasADi virtual machine (same numbers, slower) instead of the '
@@ -73,7 +81,7 @@ def add_compile_arg(p):
                         'first compile of a model takes a while and says so on stderr)')
 
 
-def add_model_arg(p, default):
+def add_model_arg(p: argparse.ArgumentParser, default: str) -> None:
     """Add --model (the variants of :data:`mp3_sim.model.VARIANTS`) with ``default``."""
     p.add_argument('--model', default=default, choices=VARIANTS,
                    help=f'model variant (default {default}): full = the paper\'s 14-DOF model '
@@ -82,14 +90,14 @@ def add_model_arg(p, default):
                         'file declares')
 
 
-def load_model(args):
+def load_model(args: argparse.Namespace) -> Model:
     """Load the vehicle (with overrides) and build its model."""
     # the loader checks each 'key=value' / 'key=2x' item and names a bad one
     vehicle = load_vehicle(args.vehicle, overrides=list(args.set))
     return Model(vehicle, args.model, compiled=compile_mode(args))
 
 
-def compile_mode(args):
+def compile_mode(args: argparse.Namespace) -> bool | str:
     """``Model(compiled=...)`` of a command: 'auto' (C where a compiler exists), or False.
 
     The compiled functions give the numbers of the virtual machine (the same operations in the
@@ -98,21 +106,37 @@ def compile_mode(args):
     return False if getattr(args, 'no_compile', False) else 'auto'
 
 
-def progress_printer(label, total):
-    """Return a progress callback writing to stderr (tqdm when it is a terminal)."""
-    bar = tqdm(total=total, desc=label, file=sys.stderr, leave=False,
-               disable=not sys.stderr.isatty())
+class Progress:
+    """Progress callback of a trim sweep: a tqdm bar on stderr (when it is a terminal).
 
-    def step(res):
-        bar.update(1)
+    Called with each TrimResult; warns on stderr about one that did not converge. ``close()``
+    ends the bar.
+    """
+
+    def __init__(self, label: str, total: int) -> None:
+        """Open the bar (``total`` steps)."""
+        self._bar = tqdm(total=total, desc=label, file=sys.stderr, leave=False,
+                         disable=not sys.stderr.isatty())
+
+    def __call__(self, res: TrimResult) -> None:
+        """Advance one step."""
+        self._bar.update(1)
         if not res.converged:
             tqdm.write(f'warning: trim did not converge at {res.speed:g} m/s '
                        f'(residual {res.residual:.3g})', file=sys.stderr)
-    step.close = bar.close
-    return step
+
+    def close(self) -> None:
+        """End the bar."""
+        self._bar.close()
 
 
-def write_rows(rows, fields, fmt, stream=None):
+def progress_printer(label: str, total: int) -> Progress:
+    """Return a progress callback writing to stderr (tqdm when it is a terminal)."""
+    return Progress(label, total)
+
+
+def write_rows(rows: Sequence[Mapping[str, Any]], fields: Sequence[str], fmt: str, *,
+               stream: IO[str] | None = None) -> None:
     """Write dict rows as CSV (header first) or a JSON list to ``stream`` (stdout)."""
     stream = stream or sys.stdout
     if fmt == 'json':
@@ -125,7 +149,7 @@ def write_rows(rows, fields, fmt, stream=None):
         w.writerow([_fmt(r[k]) for k in fields])
 
 
-def _fmt(v):
+def _fmt(v: object) -> object:
     if isinstance(v, (float, np.floating)):
         v = float(v)
         return repr(v) if math.isfinite(v) else str(v)

@@ -8,16 +8,18 @@ near-crossings and the modes' changes of branch (exchange, appear, vanish); `cri
 each mode changes stability.
 """
 
+import argparse
 import math
 import sys
 
 from mp3_sim.errors import InputError
 from mp3_sim.steering_torque import PARTS, decomposition_rows
-from mp3_analysis.cli.common import (add_vehicle_args, load_model, parse_radius, parse_speeds,
-                                     progress_printer, write_rows)
+from mp3_analysis.cli.common import (SubParsers, add_vehicle_args, load_model, parse_radius,
+                                     parse_speeds, progress_printer, write_rows)
 from mp3_analysis.driver_method import quasi_steady_sweep
 from mp3_sim.modes import MAIN as MAIN_MODES
 from mp3_analysis.modes.sweep import EigenSweep
+from mp3_sim.model import Model
 from mp3_sim.trim import sweep as trim_sweep
 
 EIGEN_FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'mode', 'branch', 're', 'im',
@@ -29,7 +31,7 @@ TRIM_FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'roll_rad', 'steer_r
                'steering_torque_nm', 'drive_force_n', 'pitch_rad', 'yaw_rate_rps', 'residual']
 
 
-def register(sub):
+def register(sub: SubParsers) -> None:
     """Add the `eigen`, `events`, `critical` and `trim` parsers."""
     p = sub.add_parser('eigen', help='eigenvalues against speed, labelled modes')
     add_vehicle_args(p)
@@ -58,14 +60,14 @@ def register(sub):
     p.set_defaults(func=run_trim)
 
 
-def _setup(args):
+def _setup(args: argparse.Namespace) -> tuple[list[float], float, Model]:
     """Parse speeds and radius (one-line errors first), then load the model."""
     speeds = parse_speeds(args.speeds)
     radius = parse_radius(args.radius)
     return speeds, radius, load_model(args)
 
 
-def _sweep(args):
+def _sweep(args: argparse.Namespace) -> tuple[Model, EigenSweep, float]:
     speeds, radius, model = _setup(args)
     bar = progress_printer(f'{args.vehicle} {args.model}', len(speeds))
     try:
@@ -75,11 +77,11 @@ def _sweep(args):
     return model, sweep, radius
 
 
-def _radius_field(radius):
+def _radius_field(radius: float) -> float | str:
     return 'inf' if math.isinf(radius) else radius
 
 
-def run_eigen(args):
+def run_eigen(args: argparse.Namespace) -> int:
     """Print one row per real root or complex pair and speed."""
     model, sweep, radius = _sweep(args)
     internal = getattr(args, 'internal', False)
@@ -89,7 +91,7 @@ def run_eigen(args):
     return 0
 
 
-def run_events(args):
+def run_events(args: argparse.Namespace) -> int:
     """Print one row per branch event (merge, split, near_crossing, exchange)."""
     model, sweep, radius = _sweep(args)
     rows = [dict(r, vehicle=model.vehicle.name, model=model.variant,
@@ -98,7 +100,7 @@ def run_events(args):
     return 0
 
 
-def run_critical(args):
+def run_critical(args: argparse.Namespace) -> int:
     """Print mode,branch,speed_mps,direction,freq_hz for each change of stability."""
     _model, sweep, _radius = _sweep(args)
     labels = set(sweep.tracks.label.ravel()) - {'constraint'}
@@ -107,7 +109,7 @@ def run_critical(args):
     return 0
 
 
-def run_trim(args):
+def run_trim(args: argparse.Namespace) -> int:
     """Print the steady states (roll, steer, inputs, pitch, yaw rate, residual)."""
     speeds, radius, model = _setup(args)
     decompose = getattr(args, 'decompose', False)

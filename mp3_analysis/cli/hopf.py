@@ -8,10 +8,12 @@ the linearly stable side, so a large enough disturbance starts an oscillation th
 crossing speed d(Re lambda)/dv and the amplitude law of the cycle near the crossing.
 """
 
+import argparse
 import math
 import sys
 
 from mp3_analysis.cli.common import (
+    SubParsers,
     add_vehicle_args,
     load_model,
     parse_radius,
@@ -29,7 +31,7 @@ FIELDS = ['vehicle', 'model', 'radius_m', 'mode', 'branch', 'direction', 'sweep_
           'roll_phase_deg']
 
 
-def add_parser(sub):
+def add_parser(sub: SubParsers) -> argparse.ArgumentParser:
     """Add the `hopf` parser."""
     p = sub.add_parser('hopf', help='Hopf character (first Lyapunov coefficient) of every '
                                     'complex-pair crossing: supercritical or subcritical')
@@ -38,7 +40,7 @@ def add_parser(sub):
     return p
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     """Print one row per complex-pair crossing; exit 2 when the speeds hold none."""
     speeds = parse_speeds(args.speeds)
     radius = parse_radius(args.radius)

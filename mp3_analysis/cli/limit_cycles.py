@@ -8,14 +8,17 @@ steer and roll amplitude against speed, stable and unstable cycles, the steady s
 linear stability). docs/contracts.md has the fields.
 """
 
+import argparse
 import json
 import math
 import os
 import sys
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
-from mp3_analysis.cli.common import load_model, progress_printer, write_rows
+from mp3_analysis.cli.common import SubParsers, load_model, progress_printer, write_rows
 from mp3_analysis.nonlinear.cycles import cycle_branch
 from mp3_analysis.nonlinear.figure import bifurcation_figure, steady_stability
 from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
@@ -29,7 +32,7 @@ FIELDS = ['vehicle', 'model', 'mode', 'hopf_speed_mps', 'speed_mps', 'period_s',
 FOLD_FIELDS = ['vehicle', 'model', 'mode', 'hopf_speed_mps', 'fold_speed_mps']
 
 
-def add_parser(sub):
+def add_parser(sub: SubParsers) -> argparse.ArgumentParser:
     """Add the `limit-cycles` parser."""
     p = sub.add_parser('limit-cycles', help='limit cycles of wobble or weave continued in '
                                             'speed from the Hopf point (collocation)')
@@ -46,7 +49,7 @@ def add_parser(sub):
     return p
 
 
-def parse_range(text):
+def parse_range(text: object) -> tuple[float, float]:
     """'a:b' with 0 < a < b, finite (m/s)."""
     try:
         lo, hi = (float(x) for x in str(text).split(':'))
@@ -57,7 +60,7 @@ def parse_range(text):
     return lo, hi
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     """Compute the branch(es) of the mode's crossings in the range and write the files."""
     lo, hi = parse_range(args.speeds)
     if not 3 <= args.points <= 1000:
@@ -88,9 +91,9 @@ def run(args) -> int:
         return 1
     os.makedirs(args.out, exist_ok=True)
     with open(os.path.join(args.out, 'limit_cycles.csv'), 'w') as fh:
-        write_rows(rows, FIELDS, 'csv', fh)
+        write_rows(rows, FIELDS, 'csv', stream=fh)
     with open(os.path.join(args.out, 'limit_cycles_folds.csv'), 'w') as fh:
-        write_rows(fold_rows, FOLD_FIELDS, 'csv', fh)
+        write_rows(fold_rows, FOLD_FIELDS, 'csv', stream=fh)
     with open(os.path.join(args.out, 'limit_cycles.json'), 'w') as fh:
         json.dump({'vehicle': model.vehicle.name, 'model': model.variant, 'mode': args.mode,
                    'speed_range_mps': [lo, hi], 'hopf': summary}, fh, indent=1)
@@ -102,7 +105,7 @@ def run(args) -> int:
     return 0
 
 
-def _non_finite(rows):
+def _non_finite(rows: Sequence[Mapping[str, Any]]) -> str:
     """Return a line naming the first non-finite field (speed, key), or '' when none."""
     for r in rows:
         for key, val in r.items():

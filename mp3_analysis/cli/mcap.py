@@ -2,18 +2,20 @@
 # SPDX-License-Identifier: Apache-2.0
 """MCAP sub-commands of `mp3-stability`: ``mcap-recover IN OUT``."""
 
+import argparse
 import sys
 
+from mp3_analysis.cli.common import SubParsers
 from mp3_analysis.recording.recover import recover
 
 
-def _recover(args):
+def _recover(args: argparse.Namespace) -> int:
     report = recover(args.input, args.output)
     print(f'mcap-recover: {args.output}: {report.summary()}', file=sys.stderr)
     return 0
 
 
-def register(subparsers):
+def register(subparsers: SubParsers) -> None:
     """Add the ``mcap-recover`` sub-command."""
     p = subparsers.add_parser(
         'mcap-recover', help='rebuild a valid, indexed MCAP file from one whose writer died',

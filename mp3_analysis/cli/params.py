@@ -10,16 +10,17 @@ inertia components, table rate scales and tyre coefficients (``front_wheel.tyre.
 is one row whose value is the list (JSON text in CSV).
 """
 
+import argparse
 import json
 
-from mp3_analysis.cli.common import write_rows
+from mp3_analysis.cli.common import SubParsers, write_rows
 from mp3_sim.vehicle_params import load_vehicle
 from mp3_sim.vehicle_params.ranges import vehicle_parameters
 
 FIELDS = ('key', 'value', 'unit', 'low', 'high', 'source')
 
 
-def register(sub):
+def register(sub: SubParsers) -> None:
     """Add the `params` parser."""
     p = sub.add_parser('params', help='list every vehicle parameter with unit, range, source')
     p.add_argument('vehicle', help='shipped vehicle name (mp3, scooter_2w, ...) or a YAML path')
@@ -29,7 +30,7 @@ def register(sub):
     p.set_defaults(func=run_params)
 
 
-def run_params(args):
+def run_params(args: argparse.Namespace) -> int:
     """List the parameters of ``args.vehicle``; return the exit code."""
     vehicle = load_vehicle(args.vehicle, overrides=list(args.set))
     rows = [p._asdict() for p in vehicle_parameters(vehicle)]

@@ -10,6 +10,8 @@ one line on stderr and exit code 2.
 
 import argparse
 import sys
+from collections.abc import Sequence
+from typing import NoReturn
 
 from mp3_analysis.cli import (calibrate, eigen, hopf, limit_cycles, mcap, params, robustness,
                               sensitivity, simulate, study, tyre, urdf, validate)
@@ -23,11 +25,11 @@ SUBCOMMAND_MODULES = [eigen, simulate, study, mcap, tyre, validate, params, urdf
 class _Parser(argparse.ArgumentParser):
     """Argparse with exit code 2 and a one-line message for usage errors."""
 
-    def error(self, message):
+    def error(self, message: str) -> NoReturn:
         self.exit(2, f'{self.prog}: error: {message}\n')
 
 
-def build_parser():
+def build_parser() -> argparse.ArgumentParser:
     """Return the top-level parser with every available sub-command."""
     parser = _Parser(prog='mp3-stability',
                      description='Tilting three-wheeler stability analysis (SAE 2008-32-0062).')
@@ -38,7 +40,7 @@ def build_parser():
     return parser
 
 
-def main(argv=None):
+def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit code."""
     parser = build_parser()
     args = parser.parse_args(argv)

@@ -7,15 +7,23 @@
 [--model simplified|full] --out DIR``
 """
 
+from __future__ import annotations
+
+import argparse
 import signal
 import sys
 import threading
+from types import FrameType
+from typing import TYPE_CHECKING, NoReturn
 
-from mp3_analysis.cli.common import parse_speeds
+from mp3_analysis.cli.common import SubParsers, parse_speeds
 from mp3_analysis.robustness.space import METHODS
 from mp3_sim.codegen import compiler
 from mp3_sim.errors import InputError
 from mp3_sim.model import VARIANTS
+
+if TYPE_CHECKING:
+    from mp3_analysis.robustness.runner import Options
 
 # Dask, SALib, pyarrow and the models load when the study runs (inside the functions below),
 # so that `mp3-stability --help` and the other sub-commands do not pay for them.
@@ -23,7 +31,7 @@ from mp3_sim.model import VARIANTS
 DEFAULT_STRAIGHT = '1:50:0.5'   # the study's grid (mp3_analysis.study.sweeps)
 
 
-def register(sub):
+def register(sub: SubParsers) -> None:
     """Add the `robustness` parser."""
     p = sub.add_parser('robustness', help="do the paper's conclusions survive the unknown "
                        'parameters? sampling, critical speeds and Sobol indices on Dask')
@@ -71,7 +79,7 @@ def register(sub):
     p.set_defaults(func=run_cli)
 
 
-def options(args):
+def options(args: argparse.Namespace) -> Options:
     """Options from parsed arguments (InputError on a bad value)."""
     from mp3_analysis.robustness.metrics import Grid
     from mp3_analysis.robustness.runner import Options
@@ -79,7 +87,7 @@ def options(args):
     names = tuple(n.strip() for n in args.parameters.split(',') if n.strip())
     if args.turn_points < 2:
         raise InputError(f'--turn-points {args.turn_points}: need at least 2')
-    grid = Grid(tuple(parse_speeds(args.speeds)), args.turn_points)
+    grid = Grid(straight=tuple(parse_speeds(args.speeds)), turn_points=args.turn_points)
     return Options(out=args.out, vehicles=vehicles, samples=args.samples, method=args.method,
                    seed=args.seed, parameters=names, model=args.model, grid=grid,
                    groups=args.groups,
@@ -89,11 +97,11 @@ def options(args):
                    progress=not args.no_progress)
 
 
-def _terminate(signum, frame):
+def _terminate(signum: int, frame: FrameType | None) -> NoReturn:
     raise KeyboardInterrupt(f'signal {signum}')
 
 
-def run_cli(args):
+def run_cli(args: argparse.Namespace) -> int:
     """Run the study; a SIGTERM stops it like Ctrl-C (finished samples stay for --resume)."""
     from mp3_analysis.robustness.runner import run
     opts = options(args)

@@ -8,16 +8,17 @@
 per critical speed (docs/contracts.md).
 """
 
+import argparse
 import os
 import sys
 
-from mp3_analysis.cli.common import add_vehicle_args, load_model, parse_radius, parse_speeds
-from mp3_analysis.cli.common import write_rows
+from mp3_analysis.cli.common import (SubParsers, add_vehicle_args, load_model, parse_radius,
+                                     parse_speeds, write_rows)
 from mp3_analysis.sensitivity.analysis import CRITICAL_FIELDS, MODE_FIELDS, sensitivities
 from mp3_analysis.sensitivity.figures import tornado_figures
 
 
-def add_parser(sub):
+def add_parser(sub: SubParsers) -> None:
     """Add the `sensitivity` parser."""
     p = sub.add_parser('sensitivity', help='exact eigenvalue and critical-speed sensitivities '
                                            'to every ranged parameter')
@@ -34,7 +35,7 @@ def add_parser(sub):
 register = add_parser
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     """Compute and write the sensitivities; return the exit code."""
     names = [n.strip() for n in args.parameters.split(',') if n.strip()]
     speeds, radius = parse_speeds(args.speeds), parse_radius(args.radius)
@@ -48,7 +49,7 @@ def run(args) -> int:
     for rows, fields, name in ((modes, MODE_FIELDS, 'modes'),
                                (critical, CRITICAL_FIELDS, 'critical')):
         with open(os.path.join(args.out, f'{name}.{ext}'), 'w', encoding='utf-8') as fh:
-            write_rows(rows, fields, args.format, fh)
+            write_rows(rows, fields, args.format, stream=fh)
     paths = tornado_figures(critical, args.out)
     print(f'sensitivity: {len(modes)} mode rows, {len(critical)} critical rows, '
           f'{len(paths)} tornado figures in {args.out}', file=sys.stderr)

@@ -9,26 +9,28 @@ tornado figure of the ten largest, written to ``<study folder>/sensitivity/``.
 
 import math
 import os
+from typing import Any
 
 from mp3_analysis.cli.common import write_rows
 from mp3_analysis.sensitivity.analysis import CRITICAL_FIELDS, critical_rows
 from mp3_analysis.sensitivity.figures import tornado_figures
 from mp3_analysis.sensitivity.keys import data_jacobian, select_ranges
+from mp3_analysis.study import Study
 
 VEHICLES = ('mp3', 'scooter_2w')
 
 
-def study_page(st):
+def study_page(st: Study) -> tuple[str, str]:
     """Return ``(title, markdown)`` of the sensitivity page of the study ``st``."""
     folder = os.path.join(st.out, 'sensitivity')
     os.makedirs(folder, exist_ok=True)
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name in VEHICLES:
         sweep = st.eigen(name, 'simplified', math.inf)
         keys = data_jacobian(sweep.model, select_ranges(sweep.model.vehicle))
         rows += critical_rows(sweep, keys)
     with open(os.path.join(folder, 'critical.csv'), 'w', encoding='utf-8') as fh:
-        write_rows(rows, CRITICAL_FIELDS, 'csv', fh)
+        write_rows(rows, CRITICAL_FIELDS, 'csv', stream=fh)
     paths = tornado_figures(rows, folder)
     lines = ['Exact first derivatives of each critical speed of the simplified models (straight '
              'running) with respect to every ranged parameter of the vehicle files, from the '
@@ -38,7 +40,7 @@ def study_page(st):
              '[sensitivity/critical.csv](sensitivity/critical.csv).', '',
              '| vehicle | critical speed | three largest effects (m/s over the range) |',
              '|---|---|---|']
-    groups = {}
+    groups: dict[tuple[Any, ...], list[dict[str, Any]]] = {}
     for r in rows:
         groups.setdefault((r['vehicle'], r['mode'], r['direction'], r['speed_mps']),
                           []).append(r)

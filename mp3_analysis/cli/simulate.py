@@ -10,25 +10,27 @@ channels /robot_description, /tf, /tf_static, /mp3/scene of
 :class:`mp3_analysis.recording.visual.VisualRecorder`).
 """
 
+import argparse
 import csv
 import math
 import sys
 
 import numpy as np
 
-from mp3_analysis.cli.common import add_compile_arg, add_model_arg, compile_mode, load_model
+from mp3_analysis.cli.common import (SubParsers, add_compile_arg, add_model_arg, compile_mode,
+                                     load_model)
 from mp3_analysis.recording.mcap_log import McapLogger
 from mp3_analysis.recording.visual import stamp as _stamp, VisualRecorder
 from mp3_driver.manoeuvre import load
 from mp3_sim.errors import InputError
-from mp3_sim.simulate import simulate
+from mp3_sim.simulate import SimResult, simulate
 from mp3_sim.trim import straight
 
 #: Topic of each model input in the MCAP log (std_msgs/Float64; N m, N, N m).
 INPUT_TOPICS = ('/mp3/steering_torque', '/mp3/drive_force', '/mp3/rider_lean_torque')
 
 
-def register(sub):
+def register(sub: SubParsers) -> None:
     """Add the `simulate` parser."""
     p = sub.add_parser('simulate', help='time simulation under rider input (CSV or MCAP)')
     p.add_argument('vehicle', help='shipped vehicle name or a YAML path')
@@ -45,7 +47,7 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def run(args):
+def run(args: argparse.Namespace) -> int:
     """Trim, simulate, write; exit code 0 when the run completes, 1 when it stopped early."""
     if not (math.isfinite(args.speed) and args.speed > 0):
         raise InputError(f'--speed {args.speed}: a speed > 0 m/s')
@@ -65,10 +67,10 @@ def run(args):
             raise InputError(f'{args.input}: rider_lean_torque given, but the {model.name} '
                              f'model of {model.vehicle.name} has no rider lean joint')
 
-        def inputs(t):
+        def inputs(t: float) -> tuple[float, ...]:
             return tuple(base + model.full_input(man.value(t)))
     else:
-        def inputs(t):
+        def inputs(t: float) -> tuple[float, ...]:
             return tuple(base)
     res = simulate(model, args.duration, x0=trim.x, inputs=inputs, dt=args.dt,
                    method=args.method, record_every=args.every,
@@ -82,7 +84,7 @@ def run(args):
     return 0 if res.ok() else 1
 
 
-def _write_csv(path, res):
+def _write_csv(path: str | None, res: SimResult) -> None:
     stream = open(path, 'w', newline='') if path else sys.stdout
     try:
         w = csv.writer(stream, lineterminator='\n')
@@ -95,7 +97,7 @@ def _write_csv(path, res):
             stream.close()
 
 
-def _write_mcap(path, res):
+def _write_mcap(path: str, res: SimResult) -> None:
     """Write the run as ROS 2 messages (CDR from field dicts: no rclpy needed) and a status."""
     names, pos, vel = res.joints()
     ix, iy, ipsi, iphi = (names.index(n) for n in ('x', 'y', 'psi', 'phi'))
@@ -123,7 +125,7 @@ def _write_mcap(path, res):
                                                   't_stop': res.t_stop}, end)
 
 
-def _quaternion(roll, yaw):
+def _quaternion(roll: float, yaw: float) -> dict[str, float]:
     """Quaternion fields of yaw about z then roll about x (the rear frame F2, ISO 8855)."""
     cr, sr = math.cos(roll / 2), math.sin(roll / 2)
     cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)

@@ -16,17 +16,26 @@ adds a ``pressure`` column after ``vx``. ``--plot DIR`` writes PNGs (Fy-alpha, F
 Mz-alpha at several loads and cambers, and the friction ellipse).
 """
 
+from __future__ import annotations
+
+import argparse
 import itertools
 import json
 import math
 import os
 import re
 import sys
+from collections.abc import Iterator, Sequence
+from types import ModuleType
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import NDArray
+
+from mp3_analysis.cli.common import SubParsers
 
 from mp3_sim.errors import InputError
-from mp3_sim.tyre import load_tyre
+from mp3_sim.tyre import TyreModel, load_tyre
 from mp3_sim.tyre.fit import fit_tir
 from mp3_sim.tyre.tir import write_tir
 
@@ -35,8 +44,15 @@ COLUMNS = INPUTS + ('fx', 'fy', 'mz', 'mx', 'my', 'sigma_alpha', 'sigma_kappa')
 PURE_COLUMNS = INPUTS + ('fx0', 'fy0', 'mz0')
 _MAX_ROWS = 2_000_000
 
+if TYPE_CHECKING:      # matplotlib loads only for --plot
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
-def parse_spec(text, option):
+#: Column name -> values (one per combination of the specs).
+Columns = dict[str, NDArray[np.float64]]
+
+
+def parse_spec(text: object, option: str) -> list[float]:
     """Parse ``a:b:step`` (inclusive), ``x,y,z`` or ``x`` into a list of floats."""
     text = str(text).strip()
     bad = InputError(f'bad SPEC {text!r} (expected a:b:step, a comma list or a number)', option)
@@ -62,7 +78,7 @@ def parse_spec(text, option):
     return values
 
 
-def register(subparsers):
+def register(subparsers: SubParsers) -> None:
     """Add the ``tyre`` sub-command."""
     p = subparsers.add_parser(
         'tyre', help='tyre forces from a tyre file (CSV/JSON) and tyre plots',
@@ -93,18 +109,20 @@ def register(subparsers):
     p.set_defaults(func=run)
 
 
-def _grid(*specs):
+def _grid(*specs: Sequence[float]) -> NDArray[np.float64]:
     grid = np.array(list(itertools.product(*specs)), dtype=float)
     if len(grid) > _MAX_ROWS:
         raise InputError(f'{len(grid)} combinations (at most {_MAX_ROWS})', '--fz/--alpha/...')
     return grid.T
 
 
-def _arrays(values, shape):
+def _arrays(values: Sequence[object], shape: tuple[int, ...]) -> list[NDArray[np.float64]]:
     return [np.broadcast_to(np.asarray(x, dtype=float), shape) for x in values]
 
 
-def evaluate(tyre, fz, alpha, gamma, kappa, vx, pure=False):
+def evaluate(tyre: TyreModel, fz: Sequence[float], alpha: Sequence[float],
+             gamma: Sequence[float], kappa: Sequence[float], vx: Sequence[float], *,
+             pure: bool = False) -> Columns:
     """Return a dict column -> NumPy array for every combination of the given value lists.
 
     ``pure``: the pure-slip functions (``PURE_COLUMNS``) instead of the combined-slip forces
@@ -119,7 +137,7 @@ def evaluate(tyre, fz, alpha, gamma, kappa, vx, pure=False):
     return dict(zip(COLUMNS, [f, a, g, k, v] + forces + [sa, sk]))
 
 
-def _table(tyre, args):
+def _table(tyre: TyreModel, args: argparse.Namespace) -> Columns:
     """Evaluate the grid of the command line, over the pressures if ``--pressure`` is given."""
     fz = parse_spec(args.fz, '--fz') if args.fz is not None else [tyre.fz_nominal]
     if any(v < 0 for v in fz):
@@ -138,7 +156,7 @@ def _table(tyre, args):
     return {c: np.concatenate([b[c] for b in blocks]) for c in names}
 
 
-def run(args):
+def run(args: argparse.Namespace) -> int:
     """Run the sub-command; return the exit code."""
     tyre = load_tyre(args.file, side=args.side)
     if args.fit_tir:
@@ -173,7 +191,7 @@ def run(args):
     return 0
 
 
-def plot(tyre, out_dir):
+def plot(tyre: TyreModel, out_dir: str) -> list[str]:
     """Write the tyre's characteristic plots to ``out_dir``; return the PNG paths."""
     # Deferred: matplotlib costs ~0.3 s to import and every mp3-stability command loads this.
     import matplotlib
@@ -192,7 +210,8 @@ def plot(tyre, out_dir):
     return paths
 
 
-def _style(ax, xlabel, ylabel, title=None, legend=True):
+def _style(ax: Axes, xlabel: str, ylabel: str, title: str | None = None, legend: bool = True
+           ) -> None:
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     if title:
@@ -202,7 +221,7 @@ def _style(ax, xlabel, ylabel, title=None, legend=True):
         ax.legend(fontsize=8)
 
 
-def _lateral_figures(plt, tyre):
+def _lateral_figures(plt: ModuleType, tyre: TyreModel) -> Iterator[tuple[str, Figure]]:
     """Yield (name, figure) of Fy and Mz against slip angle, over load and over camber."""
     fz0 = tyre.fz_nominal
     alpha = np.linspace(-0.25, 0.25, 201)
@@ -219,7 +238,7 @@ def _lateral_figures(plt, tyre):
         yield name, fig
 
 
-def _longitudinal_figure(plt, tyre):
+def _longitudinal_figure(plt: ModuleType, tyre: TyreModel) -> Figure:
     """Plot Fx against longitudinal slip at three loads."""
     fz0 = tyre.fz_nominal
     kappa = np.linspace(-0.3, 0.3, 201)
@@ -231,7 +250,7 @@ def _longitudinal_figure(plt, tyre):
     return fig
 
 
-def _ellipse_figure(plt, tyre):
+def _ellipse_figure(plt: ModuleType, tyre: TyreModel) -> Figure:
     """Plot combined slip: Fx against Fy along lines of constant slip angle and of kappa."""
     fz0 = tyre.fz_nominal
     alpha = np.linspace(-0.25, 0.25, 201)

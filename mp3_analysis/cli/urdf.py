@@ -7,14 +7,15 @@ of every body with the vehicle file's masses and inertias, wheels of their radiu
 width; the same text the simulator publishes on ``/robot_description``.
 """
 
+import argparse
 import sys
 
-from mp3_analysis.cli.common import add_model_arg, load_model
+from mp3_analysis.cli.common import SubParsers, add_model_arg, load_model
 from mp3_sim.errors import InputError
 from mp3_sim.urdf import vehicle_urdf
 
 
-def register(sub):
+def register(sub: SubParsers) -> None:
     """Add the `urdf` parser."""
     p = sub.add_parser('urdf', help='URDF of a vehicle (links, inertias, wheel sizes)')
     p.add_argument('vehicle', help='shipped vehicle name or a YAML path')
@@ -24,7 +25,7 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def run(args):
+def run(args: argparse.Namespace) -> int:
     """Write the URDF to ``--out`` or stdout; return 0."""
     text = vehicle_urdf(load_model(args))
     if not args.out:

@@ -27,43 +27,52 @@ robustness pages (mp3_analysis.cli.study), so this package imports neither.
 
 import math
 import time
+from collections.abc import Callable, Sequence
 
 from mp3_analysis.study.steering_torque_figure import steering_torque_parts_figure
 from mp3_analysis.study import claims, figures, report
-from mp3_analysis.study.sweeps import Study, turn_speed_limit, VEHICLES
+from mp3_analysis.study.claims import ClaimRow
+from mp3_analysis.study.sweeps import Overrides, Study, turn_speed_limit, VEHICLES
 
 __all__ = ['Study', 'run_study', 'turn_speed_limit']
 
 DAMPED = claims.DAMPED
 
+#: An extra report page: ``page(study) -> (title, markdown text)``.
+Page = Callable[[Study], tuple[str, str]]
 
-def _steering_torque_parts(st, variant):
+
+def _steering_torque_parts(st: Study, variant: str) -> None:
     """Companion to Fig. 5: the steady steering torque at R = 13 m split into its parts."""
     trims = {label: st.trims(name, variant, 13.0) for name, label in VEHICLES}
     suffix = '' if variant == 'simplified' else '_full'
-    caption = steering_torque_parts_figure(trims, st.out, f'fig05b_steering_torque_parts{suffix}')
+    caption = steering_torque_parts_figure(trims, st.out,
+                                           stem=f'fig05b_steering_torque_parts{suffix}')
     st.figures.append((f'fig05b_steering_torque_parts{suffix}.png', caption))
 
 
-def _paper_figures(st):
+def _paper_figures(st: Study) -> None:
     """Figs. 4-13 with the simplified models, their root loci and mode shapes."""
     st.log('steady turns, R = 13 m (Figs. 4-5)')
     figures.turn_states(st, 'simplified')
     _steering_torque_parts(st, 'simplified')
     st.log('straight running (Figs. 6-9)')
-    cases = ((('06', '07'), math.inf, None, 'straight'),
-             (('08', '09'), math.inf, DAMPED, 'straight_damping2x'),
-             (('10', '11'), 100.0, None, 'R100'), (('12', '13'), 13.0, None, 'R13'))
+    cases: tuple[tuple[tuple[str, str], float, Overrides, str], ...] = (
+        (('06', '07'), math.inf, None, 'straight'),
+        (('08', '09'), math.inf, DAMPED, 'straight_damping2x'),
+        (('10', '11'), 100.0, None, 'R100'), (('12', '13'), 13.0, None, 'R13'))
     for numbers, radius, ov, tag in cases:
         if not math.isinf(radius):
             st.log(f'steady turns R = {radius:g} m (Figs. {numbers[0]}-{numbers[1]})')
         figures.eigen_pair(st, numbers, radius, 'simplified',
-                           (f'Fig. {int(numbers[0])}', f'Fig. {int(numbers[1])}'), ov)
-        figures.root_locus(st, f'locus_{tag}_simplified', radius, 'simplified', ov)
-    figures.mode_shapes(st, 20.0, 'simplified')
+                           (f'Fig. {int(numbers[0])}', f'Fig. {int(numbers[1])}'),
+                           overrides_3w=ov)
+        figures.root_locus(st, f'locus_{tag}_simplified', radius, 'simplified',
+                           overrides_3w=ov)
+    figures.mode_shapes(st, 20.0, variant='simplified')
 
 
-def _full_figures(st):
+def _full_figures(st: Study) -> None:
     """Draw the same with the full 14-DOF models (beyond the paper)."""
     st.log('full 14-DOF models (beyond the paper)')
     figures.turn_states(st, 'full')
@@ -75,11 +84,12 @@ def _full_figures(st):
         figures.eigen_pair(st, numbers, radius, 'full',
                            (f'Fig. {int(n0)} full', f'Fig. {int(n1)} full'))
         figures.root_locus(st, f'locus_{tag}_full', radius, 'full')
-    figures.mode_shapes(st, 20.0, 'full')
+    figures.mode_shapes(st, 20.0, variant='full')
 
 
-def run_study(out_dir='results', quick=False, full=True, log=None, pages=(),
-              compiled='auto'):
+def run_study(out_dir: str = 'results', *, quick: bool = False, full: bool = True,
+              log: Callable[[str], object] | None = None, pages: Sequence[Page] = (),
+              compiled: bool | str = 'auto') -> list[ClaimRow]:
     """Run the whole study into ``out_dir``; return the list of checks (claims rows).
 
     ``pages``: extra report pages, callables ``page(study) -> (title, markdown)``;
@@ -94,7 +104,7 @@ def run_study(out_dir='results', quick=False, full=True, log=None, pages=(),
         _full_figures(st)
     rows = claims.conclusions(st, 'simplified')
     texts = [page(st) for page in pages]
-    report.write(st, rows, time.perf_counter() - t0, texts)
+    report.write(st, rows, time.perf_counter() - t0, pages=texts)
     st.log(f'study written to {out_dir}/ in {time.perf_counter() - t0:.0f} s '
            f'({len(st.figures)} figures)')
     return rows

@@ -9,14 +9,25 @@ data beside it.
 Figures stay under 3000 px on a side (at most 10 x 8 in at 110 dpi, labels inside the axes).
 """
 
+from __future__ import annotations
+
 import csv
 import math
 import os
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import NDArray
 
+from mp3_analysis.modes.sweep import EigenSweep
+from mp3_sim.model import Model
 from mp3_sim.modes import MAIN
-from mp3_analysis.study.sweeps import VEHICLES
+from mp3_analysis.study.sweeps import VEHICLES, Overrides, Study
+
+if TYPE_CHECKING:      # matplotlib loads when a figure is drawn
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 COLORS = {'capsize': 'tab:green', 'weave': 'tab:blue', 'wobble': 'tab:red'}
 DPI = 110
@@ -24,7 +35,8 @@ EIGEN_FIELDS = ['vehicle', 'model', 'radius_m', 'overrides', 'speed_mps', 'mode'
                 're', 'im', 'freq_hz', 'damping_ratio', 'converged', 'residual']
 
 
-def save(st, fig, stem, caption, rows, fields):
+def save(st: Study, fig: Figure, stem: str, caption: str, rows: Sequence[Mapping[str, Any]],
+         fields: Sequence[str]) -> None:
     """Write ``stem``.png and ``stem``.csv into the study folder and list the figure."""
     import matplotlib.pyplot as plt
     fig.savefig(os.path.join(st.out, f'{stem}.png'), dpi=DPI, bbox_inches='tight')
@@ -37,15 +49,15 @@ def save(st, fig, stem, caption, rows, fields):
     st.figures.append((f'{stem}.png', caption))
 
 
-def _where(radius):
+def _where(radius: float) -> str:
     return 'straight running' if math.isinf(radius) else f'R = {radius:g} m'
 
 
-def _radius_field(radius):
+def _radius_field(radius: float) -> float | str:
     return 'inf' if math.isinf(radius) else radius
 
 
-def turn_states(st, variant='simplified'):
+def turn_states(st: Study, variant: str = 'simplified') -> None:
     """Figs. 4-5: roll and steer, and steering torque, against speed at R = 13 m."""
     import matplotlib.pyplot as plt
     rows = []
@@ -85,13 +97,13 @@ def turn_states(st, variant='simplified'):
          f'Fig. 5{sfx}: steering torque vs speed, R = 13 m', rows, fields)
 
 
-def _driver_points(st, name, label, a1, a2, b1):
+def _driver_points(st: Study, name: str, label: str, a1: Axes, a2: Axes, b1: Axes) -> None:
     """Mark the virtual driver's samples on Figs. 4-5."""
     drv = st.driver_method(name)
     if not drv:
         return
     dv = [d['speed_mps'] for d in drv]
-    mk = dict(marker='o', ls='none', ms=4, mfc='none')
+    mk: dict[str, Any] = dict(marker='o', ls='none', ms=4, mfc='none')
     a1.plot(dv, [-math.degrees(d['roll_rad_driver']) for d in drv], **mk,
             label=f'{label}, virtual driver')
     a2.plot(dv, [math.degrees(d['steer_rad_driver']) for d in drv], **mk,
@@ -100,14 +112,16 @@ def _driver_points(st, name, label, a1, a2, b1):
             label=f'{label}, virtual driver')
 
 
-def eigen_rows(st, name, variant, radius, overrides):
+def eigen_rows(st: Study, name: str, variant: str, radius: float, overrides: Overrides
+               ) -> list[dict[str, Any]]:
     """CSV rows of one sweep (every real root and pair, with its branch)."""
     sw = st.eigen(name, variant, radius, overrides)
     return [dict(vehicle=name, model=variant, radius_m=_radius_field(radius),
                  overrides=';'.join(overrides or []), **r) for r in sw.rows()]
 
 
-def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
+def eigen_pair(st: Study, numbers: tuple[str, str], radius: float, variant: str,
+               title: tuple[str, str], *, overrides_3w: Overrides = None) -> None:
     """Real parts and frequencies against speed, one curve per *mode* (docs/numerics.md).
 
     Each of capsize, weave and wobble is drawn on the root that is that mode at each speed,
@@ -126,7 +140,7 @@ def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
         _branches_grey(sw, ax_re, ax_im, style)
         for mode in MAIN:
             z = sw.mode_series(mode)
-            kw = dict(color=COLORS[mode], label=f'{mode}, {label}', lw=1.6)
+            kw: dict[str, Any] = dict(color=COLORS[mode], label=f'{mode}, {label}', lw=1.6)
             ax_re.plot(sw.speeds, z.real, style, **kw)
             ax_im.plot(sw.speeds, z.imag / (2 * math.pi), style, **kw)
         _mark_events(sw, ax_re, ax_im)
@@ -150,19 +164,19 @@ def eigen_pair(st, numbers, radius, variant, title, overrides_3w=None):
          EIGEN_FIELDS)
 
 
-def _branches_grey(sw, ax_re, ax_im, style):
+def _branches_grey(sw: EigenSweep, ax_re: Axes, ax_im: Axes, style: str) -> None:
     """Every branch but the stiff constraints, thin and grey (eigenvalue continuity)."""
     lam = sw.branches.grid(sw.branches.lam)
     for i in range(lam.shape[0]):
         if np.all(sw.labels[i] == 'constraint') or np.all(lam[i].imag < 0):
             continue
         z = np.where(lam[i].imag < 0, np.conj(lam[i]), lam[i])
-        kw = dict(color='0.8', lw=0.5, zorder=0)
+        kw: dict[str, Any] = dict(color='0.8', lw=0.5, zorder=0)
         ax_re.plot(sw.speeds, z.real, style, **kw)
         ax_im.plot(sw.speeds, z.imag / (2 * math.pi), style, **kw)
 
 
-def _mark_events(sw, ax_re, ax_im):
+def _mark_events(sw: EigenSweep, ax_re: Axes, ax_im: Axes) -> None:
     """Mark where a main mode changes branch (x), appears or vanishes (|), merges/splits (o)."""
     markers = {'exchange': 'x', 'appear': '|', 'vanish': '|', 'merge': 'o', 'split': 'o'}
     for ev in sw.events:
@@ -170,13 +184,14 @@ def _mark_events(sw, ax_re, ax_im):
         if ev['kind'] not in markers or not modes:
             continue
         hz = ev['im'] / (2 * math.pi)
-        mk = dict(marker=markers[ev['kind']], ms=6, mfc='none', color=COLORS[modes[0]],
-                  ls='none')
+        mk: dict[str, Any] = dict(marker=markers[ev['kind']], ms=6, mfc='none',
+                                  color=COLORS[modes[0]], ls='none')
         ax_re.plot([ev['speed_mps']], [ev['re']], **mk)
         ax_im.plot([ev['speed_mps']], [hz], **mk)
 
 
-def root_locus(st, stem, radius, variant, overrides_3w=None):
+def root_locus(st: Study, stem: str, radius: float, variant: str, *,
+               overrides_3w: Overrides = None) -> None:
     """Root loci of both vehicles: real against imaginary part, speed as a colour scale."""
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), sharey=True)
@@ -201,7 +216,8 @@ def root_locus(st, stem, radius, variant, overrides_3w=None):
         ax.legend(fontsize=8, loc='upper left')
     wob = [r['im'] for r in rows if r['mode'] == 'wobble']
     axes[0].set(ylim=(0, 1.2 * max(wob + [10.0])), ylabel='imaginary part (rad/s)')
-    fig.colorbar(sc, ax=list(axes), label='speed (m/s)')
+    if sc is not None:          # None only when every root is a stiff constraint
+        fig.colorbar(sc, ax=list(axes), label='speed (m/s)')
     ref = f'{_where(radius)}, {st.label(variant)}' + (
         ' (mp3 steering damping 2x)' if overrides_3w else '')
     fig.suptitle(f'Root loci, {ref}', fontsize=10)
@@ -212,7 +228,8 @@ SHAPE_COMPONENTS = (('roll', 'phi', False), ('steer', 'delta', False), ('yaw', '
                     ('lateral / wheelbase', 'v', True), ('four-link tilt', 'beta', False))
 
 
-def shape_components(model, lam, vec):
+def shape_components(model: Model, lam: complex, vec: NDArray[np.complex128]
+                     ) -> dict[str, complex]:
     """Complex displacement amplitudes of roll, steer, yaw, lateral/wb and four-link tilt."""
     names = model.state_names
     out = {}
@@ -227,7 +244,7 @@ def shape_components(model, lam, vec):
     return out
 
 
-def mode_shapes(st, speed=20.0, variant='simplified'):
+def mode_shapes(st: Study, speed: float = 20.0, *, variant: str = 'simplified') -> None:
     """Phasor diagrams of weave and wobble (relative to the largest component)."""
     import matplotlib.pyplot as plt
     rows = []

@@ -7,12 +7,16 @@ import json
 import math
 import os
 import re
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from markdown_it import MarkdownIt
 
 from mp3_analysis.recording.mcap_log import McapLogger
-from mp3_analysis.study.sweeps import VEHICLES
+from mp3_analysis.study.claims import ClaimRow
+from mp3_analysis.study.sweeps import VEHICLES, Overrides, Study
 from mp3_sim import operating_point
+from mp3_sim.trim import TrimResult
 
 CLAIM_COLUMNS = (('id', 'check'), ('claim', 'the paper says'), ('quantity', 'quantity'),
                  ('speed_range', 'speed range'), ('threshold', 'test'), ('ours', 'our value'),
@@ -25,11 +29,11 @@ INTRO = ('Vehicles: `mp3` (MP3-like three-wheeler from public data and estimates
          'wobble); where a branch changes character, the events table says so.')
 
 
-def _cell(text):
+def _cell(text: object) -> str:
     return str(text).replace('|', '\\|').replace('\n', ' ')
 
 
-def table(rows, columns):
+def table(rows: Sequence[Mapping[str, Any]], columns: Sequence[tuple[str, str]]) -> list[str]:
     """Markdown table of ``rows`` (dicts) with ``columns`` [(key, header)]."""
     out = ['| ' + ' | '.join(h for _k, h in columns) + ' |',
            '|' + '---|' * len(columns)]
@@ -37,7 +41,8 @@ def table(rows, columns):
     return out
 
 
-def markdown(st, claims, elapsed, pages=()):
+def markdown(st: Study, claims: Sequence[ClaimRow], elapsed: float, *,
+             pages: Sequence[tuple[str, str]] = ()) -> str:
     """Return the report as Markdown: claims table, notes, events, driver check, figures."""
     lines = ['# Stability of a tilting three-wheeler: the study of SAE 2008-32-0062', '',
              INTRO, '', f'Computed in {elapsed:.0f} s.', '',
@@ -58,7 +63,7 @@ def markdown(st, claims, elapsed, pages=()):
     return '\n'.join(lines) + '\n'
 
 
-def _events_section(st):
+def _events_section(st: Study) -> list[str]:
     """Return the short events table: the main modes changing branch, appearing, leaving.
 
     Merges and splits of a root carrying one of them are listed too (the weave's birth);
@@ -90,7 +95,7 @@ def _events_section(st):
                                ('what', 'what happens'))) + ['']
 
 
-def _driver_section(st):
+def _driver_section(st: Study) -> list[str]:
     """Trim solver against the paper's virtual driver (R = 13 m)."""
     lines = ['## Steady states two ways: trim solver and virtual driver', '',
              "R = 13 m, simplified models. The virtual driver (the paper's method) settles on "
@@ -114,11 +119,11 @@ def _driver_section(st):
                     'slightly: the differences grow with speed and with the ramp rate.']
 
 
-def html(md_text, folder):
+def html(md_text: str, folder: str) -> str:
     """HTML of the Markdown report (CommonMark + tables), PNGs inlined as data URIs."""
     body = MarkdownIt('commonmark').enable('table').render(md_text)
 
-    def inline(match):
+    def inline(match: re.Match[str]) -> str:
         with open(os.path.join(folder, match.group(1)), 'rb') as fh:
             return 'src="data:image/png;base64,' + base64.b64encode(fh.read()).decode() + '"'
     body = re.sub(r'src="([^"/]+\.png)"', inline, body)
@@ -128,9 +133,10 @@ def html(md_text, folder):
             'img{max-width:100%}</style></head><body>\n' + body + '</body></html>\n')
 
 
-def write(st, claims, elapsed, pages=()):
+def write(st: Study, claims: Sequence[ClaimRow], elapsed: float, *,
+          pages: Sequence[tuple[str, str]] = ()) -> None:
     """Write report.md, report.html, conclusions.json and study.mcap into the study folder."""
-    md = markdown(st, claims, elapsed, pages)
+    md = markdown(st, claims, elapsed, pages=pages)
     with open(os.path.join(st.out, 'report.md'), 'w') as fh:
         fh.write(md)
     with open(os.path.join(st.out, 'report.html'), 'w') as fh:
@@ -140,7 +146,8 @@ def write(st, claims, elapsed, pages=()):
     write_mcap(st, claims)
 
 
-def _study_point(trim, rows, name, variant, overrides):
+def _study_point(trim: TrimResult, rows: Sequence[Mapping[str, Any]], name: str, variant: str,
+                 overrides: Overrides) -> dict[str, Any]:
     """ModalAnalysis fields of one sweep point: both roots of each pair, with their branch."""
     lams, modes, branches = [], [], []
     for r in rows:
@@ -153,12 +160,12 @@ def _study_point(trim, rows, name, variant, overrides):
             branches.append(r['branch'])
     note = 'steady state of the study sweep' + (
         f' (overrides: {", ".join(overrides)})' if overrides else '')
-    res = operating_point.from_trim(trim, lams, modes, note)
+    res = operating_point.from_trim(trim, lams, modes, note=note)
     return operating_point.modal_analysis_fields(res, vehicle=name, variant=variant,
                                                  branches=branches)
 
 
-def write_mcap(st, claims):
+def write_mcap(st: Study, claims: Sequence[ClaimRow]) -> None:
     """Typed results (ModalAnalysis, one per sweep point) and the claims as JSON, for Foxglove.
 
     ``/mp3/study/eigen`` carries mp3_stability_interfaces/msg/ModalAnalysis (log times 1 ms

@@ -11,10 +11,13 @@ speed, the ``trim --decompose`` columns) and returns the caption.
 
 import csv
 import os
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from matplotlib.figure import Figure
 
 from mp3_sim.steering_torque import PARTS, decomposition_rows
+from mp3_sim.trim import TrimResult
 
 #: Parts drawn (the rest are zero in a steady turn or below the line width, still in the CSV).
 DRAWN = ('tyre_lateral', 'tyre_normal', 'tyre_longitudinal', 'tyre_aligning', 'tyre_twisting',
@@ -23,8 +26,9 @@ FIELDS = ['vehicle', 'model', 'radius_m', 'speed_mps', 'steering_torque_nm'] + [
     f'{name}_nm' for name in PARTS]
 
 
-def steering_torque_parts_figure(trims_by_vehicle, out_dir, stem='fig05b_steering_torque_parts',
-                                 radius=13.0):
+def steering_torque_parts_figure(trims_by_vehicle: Mapping[str, Sequence[TrimResult]],
+                                 out_dir: str, *, stem: str = 'fig05b_steering_torque_parts',
+                                 radius: float = 13.0) -> str:
     """Draw and save the decomposition of the steady steering torque against speed.
 
     Parameters
@@ -44,7 +48,7 @@ def steering_torque_parts_figure(trims_by_vehicle, out_dir, stem='fig05b_steerin
     str
         The caption.
     """
-    rows = []
+    rows: list[dict[str, Any]] = []
     # a Figure without pyplot: no GUI backend, nothing left open
     fig = Figure(figsize=(5.2 * len(trims_by_vehicle), 4))
     axes = fig.subplots(1, len(trims_by_vehicle), sharey=True, squeeze=False)

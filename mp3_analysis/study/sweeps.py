@@ -11,22 +11,28 @@ import math
 import os
 import sys
 import time
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_analysis.driver_method import compare_with_trim
 from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.codegen import compiler
 from mp3_sim.model import Model
 from mp3_sim.vehicle_params import load_vehicle
-from mp3_sim.trim import sweep as trim_sweep
+from mp3_sim.trim import TrimResult, sweep as trim_sweep
 
 VEHICLES = (('mp3', 'three-wheeler (mp3)'), ('scooter_2w', 'two-wheeler (scooter_2w)'))
 LEAN_LIMIT = math.radians(40.0)
 STRAIGHT_TOP = 50.0     # m/s, the highest straight-running speed examined
 
+#: A set of vehicle overrides (``'steering_damping=2x'``...), None for the file's values.
+Overrides = Sequence[str] | None
 
-def turn_speed_limit(radius, gravity):
+
+def turn_speed_limit(radius: float, gravity: float) -> float:
     """Highest speed (m/s) whose point-mass steady lean stays within the 40 deg lean limit."""
     return math.sqrt(abs(radius) * gravity * math.tan(LEAN_LIMIT))
 
@@ -34,22 +40,26 @@ def turn_speed_limit(radius, gravity):
 class Study:
     """Runs the sweeps (cached) and keeps their results for figures, claims and report."""
 
-    def __init__(self, out_dir, quick=False, log=None, compiled='auto'):
+    def __init__(self, out_dir: str, *, quick: bool = False,
+                 log: Callable[[str], object] | None = None,
+                 compiled: bool | str = 'auto') -> None:
         """Prepare the output folder; ``quick`` uses coarser speed grids (tests).
 
         ``compiled``: as :class:`mp3_sim.model.Model` ('auto': the compiled cache where a C
         compiler exists, else the virtual machine; the same numbers).
         """
-        self.out = out_dir
+        self.out: str = out_dir
         self.quick = quick
         self.compiled = compiled
-        self.log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
+        self.log: Callable[[str], object] = log or (
+            lambda msg: print(msg, file=sys.stderr, flush=True))
         os.makedirs(out_dir, exist_ok=True)
-        self.figures = []          # (file, caption)
-        self.results = {}          # key -> EigenSweep, trims or driver rows
-        self.models = {}
+        self.figures: list[tuple[str, str]] = []          # (file, caption)
+        # key -> EigenSweep, trims or driver rows (the key's first item says which)
+        self.results: dict[tuple[Any, ...], Any] = {}
+        self.models: dict[tuple[str, str, tuple[str, ...]], Model] = {}
 
-    def model(self, name, variant, overrides=None):
+    def model(self, name: str, variant: str, overrides: Overrides = None) -> Model:
         """Return a Model of a shipped vehicle (compiled as the study says, :attr:`compiled`)."""
         key = (name, variant, tuple(overrides or ()))
         if key not in self.models:
@@ -57,7 +67,7 @@ class Study:
                                      variant, compiled=self.compiled)
         return self.models[key]
 
-    def label(self, variant):
+    def label(self, variant: str) -> str:
         """Figure label of a variant: its name and each vehicle's degrees of freedom.
 
         The degrees of freedom are the independent generalized coordinates (pose and wheel
@@ -67,11 +77,11 @@ class Study:
                          ' DOF' for name, _label in VEHICLES)
         return f'{variant}: {dofs}'
 
-    def gravity(self, name):
+    def gravity(self, name: str) -> float:
         """Gravity (m/s^2) of a shipped vehicle, from its file."""
         return float(self.model(name, 'simplified').vehicle.get('gravity'))
 
-    def speeds(self, radius, name='mp3'):
+    def speeds(self, radius: float, name: str = 'mp3') -> list[float]:
         """Speed grid (m/s) for a radius: 1-50 m/s straight, up to the lean limit in turns."""
         if math.isinf(radius):
             step = 2.0 if self.quick else 0.5
@@ -80,7 +90,8 @@ class Study:
         n = 6 if self.quick else 40
         return list(np.linspace(min(3.0, 0.4 * top), top, n))
 
-    def eigen(self, name, variant, radius, overrides=None):
+    def eigen(self, name: str, variant: str, radius: float, overrides: Overrides = None
+              ) -> EigenSweep:
         """EigenSweep (cached) of one vehicle, variant, radius and override set."""
         key = ('eigen', name, variant, radius, tuple(overrides or ()))
         if key not in self.results:
@@ -94,11 +105,11 @@ class Study:
                      + (f', not converged at {bad}' if bad else ''))
         return self.results[key]
 
-    def sweeps(self):
+    def sweeps(self) -> list[tuple[tuple[Any, ...], EigenSweep]]:
         """[(key, EigenSweep)] of every eigen sweep run so far."""
         return [(k, v) for k, v in self.results.items() if k[0] == 'eigen']
 
-    def trims(self, name, variant, radius):
+    def trims(self, name: str, variant: str, radius: float) -> list[TrimResult]:
         """Steady states of one vehicle at ``radius`` on its speed grid."""
         key = ('trim', name, variant, radius)
         if key not in self.results:
@@ -106,7 +117,7 @@ class Study:
                                            radius)
         return self.results[key]
 
-    def driver_method(self, name, radius=13.0):
+    def driver_method(self, name: str, radius: float = 13.0) -> list[dict[str, float]]:
         """Run the paper's virtual-driver method against the trim solver (simplified model).
 
         Closed-loop simulation, settled on the circle at low speed, then a 0.2 m/s^2 ramp
@@ -129,14 +140,17 @@ class Study:
                      f'{time.perf_counter() - t0:.1f} s')
         return self.results[key]
 
-    def crossings(self, name, variant, radius=math.inf, overrides=None):
+    def crossings(self, name: str, variant: str, radius: float = math.inf,
+                  overrides: Overrides = None) -> dict[str, list[tuple[float, str]]]:
         """{mode: [(speed, direction)]}: where capsize, weave and wobble change stability."""
-        out = {}
+        out: dict[str, list[tuple[float, str]]] = {}
         for c in self.eigen(name, variant, radius, overrides).crossings():
             out.setdefault(c['mode'], []).append((c['speed_mps'], c['direction']))
         return out
 
-    def series(self, name, variant, mode, radius=math.inf, overrides=None):
+    def series(self, name: str, variant: str, mode: str, radius: float = math.inf,
+               overrides: Overrides = None
+               ) -> tuple[NDArray[np.float64], NDArray[np.complex128]] | tuple[None, None]:
         """(speeds, eigenvalues) of ``mode`` (nan where absent; None, None if never there)."""
         sw = self.eigen(name, variant, radius, overrides)
         s = sw.mode_series(mode)
