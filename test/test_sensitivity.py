@@ -16,7 +16,7 @@ import sys
 import numpy as np
 import pytest
 
-from mp3_analysis.sensitivity.analysis import critical_point
+from mp3_analysis.sensitivity.analysis import critical_point, mode_rows
 from mp3_analysis.sensitivity.exact import eigenpair, eigenvalue_derivatives
 from mp3_analysis.sensitivity.keys import data_jacobian, select_ranges
 from mp3_analysis.modes.sweep import EigenSweep
@@ -108,6 +108,21 @@ def _speed_eigenvalue(model, start, speed, target):
     t = newton(model, speed, start.radius, start.x, start.z, start.u, tol=1e-14)
     lam = np.linalg.eigvals(t.linearize()[0])
     return lam[np.argmin(np.abs(lam - target))]
+
+
+def test_no_mode_rows_where_no_root_is_the_mode():
+    """A speed where no root is the mode has no row (not the root nearest a nan target)."""
+    model = Model(load_vehicle('scooter_2w'), 'simplified', compiled=False)
+    sw = EigenSweep(model, [10.0, 14.0, 18.0, 22.0])
+    series = sw.mode_series('capsize')
+    absent = {float(v) for v in sw.speeds[~np.isfinite(series)]}
+    assert absent, 'the scooter_2w capsize is named at every speed: pick other speeds'
+    keys = data_jacobian(model, select_ranges(model.vehicle, ['steering.trail']))
+    rows = mode_rows(sw, keys, modes=('capsize',))
+    assert {r['speed_mps'] for r in rows} == {float(v) for v in sw.speeds} - absent
+    for r in rows:
+        lam = series[list(sw.speeds).index(r['speed_mps'])]
+        assert (r['re'], r['im']) == pytest.approx((lam.real, abs(lam.imag)), rel=1e-12)
 
 
 def test_unranged_vehicle_and_bad_input():

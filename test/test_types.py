@@ -53,7 +53,11 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
         "lookup({'a': 1}, 3.0)\n"
         'LinearTyre.from_file(42)\n'
         'from mp3_analysis.recording.mcap_log import McapLogger\n'
-        "McapLogger('run.mcap', 1024)\n", encoding='utf-8')
+        "McapLogger('run.mcap', 1024)\n"
+        'from mp3_analysis.cli.common import parse_radius\n'
+        'parse_radius(13.0)\n'
+        'from mp3_analysis.study import run_study\n'
+        "run_study('results', True)\n", encoding='utf-8')
     env = dict(os.environ, MYPYPATH=REPO)
     res = subprocess.run([sys.executable, '-m', 'mypy', '--cache-dir', CACHE, '--config-file',
                           os.path.join(REPO, 'pyproject.toml'), str(scratch)],
@@ -63,3 +67,5 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
     assert 'wrong_call.py:5: error: Argument 1 to "from_file"' in res.stdout, res.stdout
     # an option past the first argument is keyword-only
     assert 'wrong_call.py:7: error: Too many positional arguments' in res.stdout, res.stdout
+    assert 'wrong_call.py:9: error: Argument 1 to "parse_radius"' in res.stdout, res.stdout
+    assert 'wrong_call.py:11: error: Too many positional arguments' in res.stdout, res.stdout

@@ -17,7 +17,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from mp3_analysis.cli.common import SubParsers
-
 from mp3_analysis.calibration.margins import ALL_CLAIMS, CONSTRAINED
 from mp3_analysis.calibration.problem import VEHICLES, Problem
 from mp3_analysis.calibration.report import margin_text, weave_drivers, write_report

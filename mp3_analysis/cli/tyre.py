@@ -33,7 +33,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from mp3_analysis.cli.common import SubParsers
-
 from mp3_sim.errors import InputError
 from mp3_sim.tyre import TyreModel, load_tyre
 from mp3_sim.tyre.fit import fit_tir

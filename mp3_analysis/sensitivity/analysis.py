@@ -43,7 +43,11 @@ def _key_derivatives(d_p: NDArray[np.complex128], keys: Sequence[RangedKey]
 
 def mode_rows(sweep: EigenSweep, keys: Sequence[RangedKey], *,
               modes: Sequence[str] = MODES) -> list[Row]:
-    """One row per speed, named mode and key (fields :data:`MODE_FIELDS`)."""
+    """One row per speed, named mode and key (fields :data:`MODE_FIELDS`).
+
+    A mode that no root is at a speed (:meth:`EigenSweep.mode_series` is nan there) has no
+    rows at that speed.
+    """
     out: list[Row] = []
     for k, trim in enumerate(sweep.trims):
         if not trim.converged:
@@ -51,10 +55,10 @@ def mode_rows(sweep: EigenSweep, keys: Sequence[RangedKey], *,
         a, _b = trim.linearize()
         moves: TrimDerivatives | None = None
         for mode in modes:
-            series = sweep.mode_series(mode)
-            if series is None:
+            target = sweep.mode_series(mode)[k]
+            if not np.isfinite(target):     # no root is this mode at this speed: no row
                 continue
-            pair = eigenpair(a, series[k])
+            pair = eigenpair(a, target)
             moves = moves or trim_derivatives(trim)
             d_key = _key_derivatives(eigenvalue_derivatives(trim, pair, moves)[0], keys)
             head = _head(sweep) | {'speed_mps': float(trim.speed), 'mode': mode,

@@ -42,8 +42,9 @@ def _row(cid: str, claim: str, quantity: str, speed_range: Sequence[float], thre
          ours: str, holds: bool | np.bool_, note: str = '') -> ClaimRow:
     verdict = 'holds' if holds else 'does not hold'
     return ClaimRow(id=cid, claim=claim, quantity=quantity,
-                speed_range=f'{speed_range[0]:.3g}-{speed_range[1]:.3g} m/s',
-                threshold=threshold, ours=ours, holds=bool(holds), verdict=verdict, note=note)
+                    speed_range=f'{speed_range[0]:.3g}-{speed_range[1]:.3g} m/s',
+                    threshold=threshold, ours=ours, holds=bool(holds), verdict=verdict,
+                    note=note)
 
 
 def _in(speeds: NDArray[np.float64], lo: float, hi: float) -> NDArray[np.bool_]:
