@@ -20,7 +20,7 @@ inline) whose table checks each of the paper's conclusions with our numbers
 
 Modules: ``sweeps`` (computations), ``figures``, ``claims`` (the checks as rows), ``report``.
 Further report pages come in through ``run_study(..., pages=...)``: callables
-``page(study) -> (title, markdown text)`` that may add figures with
+``page(study) -> (title, markdown text)`` (the type :data:`Page`) that may add figures with
 ``mp3_analysis.study.figures.save``. The `study` command passes the validation and
 robustness pages (mp3_analysis.cli.study), so this package imports neither.
 """
@@ -34,7 +34,7 @@ from mp3_analysis.study import claims, figures, report
 from mp3_analysis.study.claims import ClaimRow
 from mp3_analysis.study.sweeps import Overrides, Study, turn_speed_limit, VEHICLES
 
-__all__ = ['Study', 'run_study', 'turn_speed_limit']
+__all__ = ['Page', 'Study', 'run_study', 'turn_speed_limit']
 
 DAMPED = claims.DAMPED
 
