@@ -31,6 +31,8 @@ TYPED_MODULES = (
     *_core_modules(),
     'mp3_analysis/modes', 'mp3_analysis/recording', 'mp3_analysis/validation',
     'mp3_analysis/driver_method.py',
+    'mp3_analysis/__init__.py', 'mp3_analysis/__main__.py', 'mp3_analysis/cli',
+    'mp3_analysis/study', 'mp3_analysis/sensitivity',
 )
 
 
@@ -62,7 +64,11 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
         'from mp3_sim.vehicle_params import load_vehicle\n'
         'from mp3_sim.model import Model\n'
         'model = Model(load_vehicle(3))\n'
-        'model.f(model.straight_state(10.0), None, (0.0, 0.0), 0.0)\n', encoding='utf-8')
+        'model.f(model.straight_state(10.0), None, (0.0, 0.0), 0.0)\n'
+        'from mp3_analysis.cli.common import parse_radius\n'
+        'parse_radius(13.0)\n'
+        'from mp3_analysis.study import run_study\n'
+        "run_study('results', True)\n", encoding='utf-8')
     env = dict(os.environ, MYPYPATH=REPO)
     res = subprocess.run([sys.executable, '-m', 'mypy', '--cache-dir', CACHE, '--config-file',
                           os.path.join(REPO, 'pyproject.toml'), str(scratch)],
@@ -77,3 +83,7 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
     assert 'wrong_call.py:10: error: Argument 1 to "load_vehicle"' in res.stdout, res.stdout
     assert 'wrong_call.py:11: error: Too many positional arguments for "f"' in res.stdout, \
         res.stdout
+    # the analysis core: a radius given as a float where the CLI's string is expected, and the
+    # study's options past the output folder given by position
+    assert 'wrong_call.py:13: error: Argument 1 to "parse_radius"' in res.stdout, res.stdout
+    assert 'wrong_call.py:15: error: Too many positional arguments' in res.stdout, res.stdout
