@@ -14,7 +14,7 @@ import numpy as np
 from tqdm import tqdm
 
 from mp3_sim.errors import InputError
-from mp3_sim.model import Model, VARIANTS
+from mp3_sim.model import Compiled, Model, VARIANTS
 from mp3_sim.trim import TrimResult
 from mp3_sim.vehicle_params import load_vehicle
 
@@ -97,7 +97,7 @@ def load_model(args: argparse.Namespace) -> Model:
     return Model(vehicle, args.model, compiled=compile_mode(args))
 
 
-def compile_mode(args: argparse.Namespace) -> bool | str:
+def compile_mode(args: argparse.Namespace) -> Compiled:
     """``Model(compiled=...)`` of a command: 'auto' (C where a compiler exists), or False.
 
     The compiled functions give the numbers of the virtual machine (the same operations in the

@@ -117,11 +117,12 @@ def run_trim(args: argparse.Namespace) -> int:
         raise InputError('--decompose needs --method direct (the driver method has no trim '
                          'state)')
     bar = progress_printer(f'{args.vehicle} trim', len(speeds))
+    driven = None       # the driver method's run (with its status), if that method is used
     try:
         if getattr(args, 'method', 'direct') == 'driver':
             speeds = sorted(speeds)
-            found = quasi_steady_sweep(model, radius, speeds[0], speeds[-1], speeds=speeds)
-            pairs = [(r['speed_mps'], r) for r in found]
+            driven = quasi_steady_sweep(model, radius, speeds[0], speeds[-1], speeds=speeds)
+            pairs = [(r['speed_mps'], r) for r in driven]
         else:
             found = trim_sweep(model, speeds, radius, progress=bar)
             pairs = [(t.speed, t.row()) for t in found]
@@ -137,7 +138,7 @@ def run_trim(args: argparse.Namespace) -> int:
         rows.append(r)
     fields = TRIM_FIELDS + ([f'{name}_nm' for name in PARTS] if decompose else [])
     write_rows(rows, fields, args.format)
-    if getattr(found, 'status', 'completed') != 'completed':
-        print(f'trim --method driver: {found.status}: {found.reason}', file=sys.stderr)
+    if driven is not None and driven.status != 'completed':
+        print(f'trim --method driver: {driven.status}: {driven.reason}', file=sys.stderr)
         return 1
     return 0

@@ -103,7 +103,7 @@ def trim_derivatives(trim: TrimResult) -> TrimDerivatives:
     # speed rows: r - V/R = 0 and |(u, v)| - V = 0
     rhs[nx + nz, -1] = 0.0 if math.isinf(trim.radius) else -1.0 / trim.radius
     rhs[nx + nz + 1, -1] = -1.0
-    dy = -np.linalg.solve(jac, rhs)
+    dy = np.asarray(-np.linalg.solve(jac, rhs), dtype=np.float64)
     return TrimDerivatives(dy[:, :-1], dy[:, -1])
 
 

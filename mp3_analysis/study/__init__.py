@@ -33,6 +33,7 @@ from mp3_analysis.study.steering_torque_figure import steering_torque_parts_figu
 from mp3_analysis.study import claims, figures, report
 from mp3_analysis.study.claims import ClaimRow
 from mp3_analysis.study.sweeps import Overrides, Study, turn_speed_limit, VEHICLES
+from mp3_sim.model import Compiled
 
 __all__ = ['Page', 'Study', 'run_study', 'turn_speed_limit']
 
@@ -89,7 +90,7 @@ def _full_figures(st: Study) -> None:
 
 def run_study(out_dir: str = 'results', *, quick: bool = False, full: bool = True,
               log: Callable[[str], object] | None = None, pages: Sequence[Page] = (),
-              compiled: bool | str = 'auto') -> list[ClaimRow]:
+              compiled: Compiled = 'auto') -> list[ClaimRow]:
     """Run the whole study into ``out_dir``; return the list of checks (claims rows).
 
     ``pages``: extra report pages, callables ``page(study) -> (title, markdown)``;

@@ -61,6 +61,7 @@ def turn_states(st: Study, variant: str = 'simplified') -> None:
     """Figs. 4-5: roll and steer, and steering torque, against speed at R = 13 m."""
     import matplotlib.pyplot as plt
     rows = []
+    speeds: list[float] = []
     fig4, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.8))
     fig5, b1 = plt.subplots(figsize=(5.5, 3.8))
     for (name, label), style in zip(VEHICLES, ('-', '--')):
@@ -73,9 +74,10 @@ def turn_states(st: Study, variant: str = 'simplified') -> None:
         if variant == 'simplified':
             _driver_points(st, name, label, a1, a2, b1)
         for t in trims:
+            speeds.append(t.speed)
             rows.append(dict(vehicle=name, model=variant, radius_m=13.0,
                              speed_mps=t.speed, converged=t.converged, **t.row()))
-    vv = np.linspace(min(r['speed_mps'] for r in rows), max(r['speed_mps'] for r in rows))
+    vv = np.linspace(min(speeds), max(speeds))
     g = st.gravity('mp3')
     a1.plot(vv, np.degrees(np.arctan(vv ** 2 / (g * 13.0))), ':', color='grey',
             label='atan(v²/gR)')

@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 from mp3_analysis.driver_method import compare_with_trim
 from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.codegen import compiler
-from mp3_sim.model import Model
+from mp3_sim.model import Compiled, Model
 from mp3_sim.vehicle_params import load_vehicle
 from mp3_sim.trim import TrimResult, sweep as trim_sweep
 
@@ -42,7 +42,7 @@ class Study:
 
     def __init__(self, out_dir: str, *, quick: bool = False,
                  log: Callable[[str], object] | None = None,
-                 compiled: bool | str = 'auto') -> None:
+                 compiled: Compiled = 'auto') -> None:
         """Prepare the output folder; ``quick`` uses coarser speed grids (tests).
 
         ``compiled``: as :class:`mp3_sim.model.Model` ('auto': the compiled cache where a C
