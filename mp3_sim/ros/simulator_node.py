@@ -94,14 +94,14 @@ from mp3_stability_interfaces.srv import Linearize
 
 from mp3_sim import operating_point
 from mp3_sim.model import Model
+from mp3_sim.run_control import Phase, RunControl
 from mp3_sim.errors import InputError
 from mp3_sim.input_loss import SequenceLossCounter
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS, Params,
                                      run, STATE_QOS)
 from mp3_sim.ros.interfaces import modal_analysis_message
 from mp3_sim.modes import name_roots
-from mp3_sim.ros.simulator_diagnostics import DiagnosticsMixin
-from mp3_sim.ros.simulator_lockstep import LockstepMixin
+from mp3_sim.ros.simulator_diagnostics import diagnostic_array, status_array, vehicle_status
 from mp3_sim.ros.simulator_params import read_parameters
 from mp3_sim.ros.visual import VisualPublisher
 from mp3_sim.stepper import INPUT_NAMES, straight_stepper
@@ -115,8 +115,13 @@ def _quaternion(roll, yaw):
     return sr * cy, sr * sy, cr * sy, cr * cy
 
 
-class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
-    """Live simulation of one vehicle model; see the module docstring for the interface."""
+class SimulatorNode(Node):
+    """Live simulation of one vehicle model; see the module docstring for the interface.
+
+    The run modes (paced, free, lockstep; running, paused, stopped) are one ROS-free state
+    machine, :class:`mp3_sim.run_control.RunControl` (``self.run``): the node creates the timers
+    it asks for and forwards their callbacks and the stamped answers to it.
+    """
 
     NODE_NAME = 'simulator'
 
@@ -141,23 +146,20 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         self.core = straight_stepper(model, cfg['initial_speed'], cfg['dt'], chunk=chunk,
                                      compiled=cfg['compiled'], max_roll=cfg['max_roll'],
                                      max_steer=cfg['max_steer'], limits=cfg['limits'])
-        self.rtf = cfg['real_time_factor']
         self.period = chunk * cfg['dt']          # simulated time per publish (s)
-        self._paused = cfg['start_paused']
-        self.sources = list(cfg['lockstep_inputs'])
+        self.run = RunControl(self.core, period=self.period, rtf=cfg['real_time_factor'],
+                              sources=cfg['lockstep_inputs'], max_catch_up=cfg['max_catch_up'],
+                              input_timeout=cfg['input_timeout'],
+                              lockstep_timeout=cfg['lockstep_timeout'],
+                              paused=cfg['start_paused'])
         self.wheels = list(model.defn.tyre_labels)
         self._state_label = ','.join(self.core.layout.names())
-        self.overruns = 0
         self.lost = 0                    # input messages lost (sequence gaps + rmw events)
         self.received = 0                # input messages taken (all three input topics)
         self.resets = 0
-        self.stale = []                  # names of the inputs that timed out
-        self._anchor = None              # (wall time, sim time) of the pacing reference
-        self._answers = {}               # lockstep source -> (stamp ns, torque, force)
-        self._wait = None                # (stamp ns awaited, wall time the wait started)
         self._rtf_mark = None            # (wall, sim time) at the last diagnostics
         self.achieved_rtf = math.nan
-        self._timer = self._watchdog = None
+        self._timers = []                # the timers RunControl asked for
         self._odom, self._wrenches = None, {}     # messages reused at every publish
         self._create_interfaces()
         self.visual = VisualPublisher(self, model)    # 3D: /robot_description, /tf
@@ -165,8 +167,8 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
                                              self.publish_diagnostics)
         self.get_logger().info(
             f'simulator: {cfg["vehicle"]} {model.name}, dt {cfg["dt"]} s, {chunk} steps per '
-            f'publish, real-time factor {self.rtf:g}'
-            f'{", lockstep on " + ", ".join(self.sources) if self.lockstep else ""}, '
+            f'publish, real-time factor {self.run.rtf:g}'
+            f'{", lockstep on " + ", ".join(self.run.sources) if self.run.lockstep else ""}, '
             f'{"compiled" if cfg["compiled"] else "virtual machine"}, '
             f'trim at {cfg["initial_speed"]} m/s')
         self.params.on_change = self.apply_parameter
@@ -177,18 +179,22 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
     @property
     def paused(self):
         """True while paused (``~/pause``); setting it starts or stops the timers."""
-        return self._paused
+        return self.run.paused
 
     @paused.setter
     def paused(self, value):
-        self._paused = bool(value)
+        self.run.set_paused(value)
         self._schedule()
         self.publish_status()
 
     @property
-    def lockstep(self):
-        """True when the simulator waits for the declared sources' stamped inputs."""
-        return bool(self.sources)
+    def rtf(self):
+        """The target real-time factor (0 = as fast as possible)."""
+        return self.run.rtf
+
+    def waiting_for(self):
+        """Names of the lockstep sources whose answer to the current state is missing."""
+        return self.run.waiting_for()
 
     def apply_parameter(self, name, value):
         """Apply an accepted change of a live parameter."""
@@ -205,8 +211,10 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         else:
             self.cfg[name] = value
             if name == 'real_time_factor':
-                self.rtf = value
+                self.run.set_rate(value)
                 self._schedule()
+            elif name in ('max_catch_up', 'input_timeout', 'lockstep_timeout'):
+                setattr(self.run, name, value)
         self.get_logger().info(f'parameter {name} set to {value!r}')
 
     def _create_interfaces(self):
@@ -264,64 +272,72 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         """Count input messages the middleware reports lost (queue overflow)."""
         self.lost += int(info.total_count_change)
 
+    def on_stamped(self, msg):
+        """Take a stamped input: a declared lockstep source's answer may release a period."""
+        source = msg.header.frame_id.rsplit('/', 1)[-1]
+        tau, force = msg.wrench.torque.z, msg.wrench.force.x
+        if not self.run.lockstep or source not in self.run.sources:
+            # Not a lockstep answer: the same source's Float64 topics carry the value, and
+            # applying both would undo a rider_input that adds to the driver's output.
+            return
+        if not all(math.isfinite(v) and abs(v) <= lim
+                   for v, lim in zip((tau, force), self.core.limits)):
+            self._take(0, tau)      # counted and reported; the source is still waited for
+            self._take(1, force)
+            return
+        self.received += 1
+        stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        if self.run.answer(source, stamp, tau, force):
+            self._after_steps()
+
     # --- time -----------------------------------------------------------------------------
     def _schedule(self):
-        """Start the timer of the current mode, or none while paused or stopped (idle)."""
-        for timer in (self._timer, self._watchdog):
-            if timer is not None:
-                self.destroy_timer(timer)
-        self._timer = self._watchdog = None
-        self._anchor = self._rtf_mark = None
-        if self.paused or self.core.stopped:
-            self._wait = None
-            return
-        if self.lockstep:
-            self._watchdog = self.create_timer(self.RESEND_PERIOD, self.lockstep_watchdog)
-            self._wait = (self._stamp_ns(), time.monotonic())
-            if self.rtf > 0:      # paced lockstep: a step needs its answers and to be due
-                self._timer = self.create_timer(min(self.period, self.period / self.rtf),
-                                                self.try_lockstep_step)
-            self.try_lockstep_step()
-        elif self.rtf == 0:
-            self._timer = self.create_timer(1e-6, self.tick)     # always due
-        else:
-            self._timer = self.create_timer(min(self.period, self.period / self.rtf),
-                                            self.tick)
+        """Run the timers the run control asks for in its current phase and mode (or none)."""
+        for timer in self._timers:
+            self.destroy_timer(timer)
+        self._timers = []
+        self._rtf_mark = None
+        periods = self.run.timers()
+        if periods['watchdog'] is not None:
+            self._timers.append(self.create_timer(periods['watchdog'], self._on_watchdog))
+        if periods['step'] is not None:
+            self._timers.append(self.create_timer(periods['step'], self._on_step))
+        if self.run.lockstep and self.run.phase is Phase.RUNNING and self.run.try_step():
+            self._after_steps()
 
-    def _due_periods(self):
-        """Publish periods due now when paced (catch-up bounded, overruns counted)."""
-        if self.rtf == 0:
-            return 1
-        now = time.monotonic()
-        if self._anchor is None:
-            self._anchor = (now, self.core.t)
-        due = self._anchor[1] + (now - self._anchor[0]) * self.rtf
-        n = int((due - self.core.t) / self.period + 1e-9)
-        if n > self.cfg['max_catch_up']:
-            self.overruns += n - self.cfg['max_catch_up']
-            n = self.cfg['max_catch_up']
-            self._anchor = None       # re-anchor: the lost time is not made up
-        return max(n, 0)
+    def _on_step(self):
+        """Step timer: paced or free periods, or a due lockstep period."""
+        done = self.run.try_step() if self.run.lockstep else self.run.tick()
+        if done:
+            self._after_steps()
 
     def tick(self):
         """Integrate what is due (paced or free-running); return the periods done."""
-        if self.paused or self.core.stopped:
-            return 0
-        n = self._due_periods()
-        done = 0
-        for _ in range(n):
-            self._advance()
-            done += 1
-            if self.core.stopped:
-                break
+        done = self.run.tick()
         if done:
             self._after_steps()
         return done
 
-    def _advance(self):
-        """One publish period: decay stale inputs, then integrate the chunk."""
-        self.stale = self.core.decay_stale_inputs(self.cfg['input_timeout'], self.period)
-        self.core.advance()
+    def _on_watchdog(self):
+        """While lockstep waits: re-send the state, say what is missing, time out (pause)."""
+        rep = self.run.watchdog()
+        if rep.action == 'none':
+            return
+        if rep.action == 'timeout':
+            self.get_logger().error(
+                f'lockstep: no input stamped t = {rep.awaited_ns * 1e-9:.4f} s from '
+                f'{", ".join(rep.missing)} within {self.run.lockstep_timeout:g} s; pausing '
+                '(is it running and answering joint_states on input_stamped? ~/pause false '
+                'waits again)')
+            self._schedule()
+            self.publish_status()
+            self.publish_diagnostics()
+            return
+        if rep.action == 'report':
+            self.get_logger().warn(f'lockstep: waiting {rep.waited_s:.1f} s for input stamped '
+                                   f't = {rep.awaited_ns * 1e-9:.4f} s from '
+                                   f'{", ".join(rep.missing)}', throttle_duration_sec=2.0)
+        self.publish()       # a best-effort state may have been lost: send it again
 
     def _after_steps(self):
         """Publish the new state; on a stop, report it and go idle."""
@@ -334,7 +350,7 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
             self._schedule()
 
     def _stamp_ns(self):
-        return int(round(self.core.t * 1e9))
+        return self.run.stamp_ns()
 
     def stamp(self):
         """Header stamp: the simulated time."""
@@ -404,9 +420,8 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
         first state after it is one publish period later, never at the stamp of the last
         state before it.
         """
-        self.core.restart()
+        self.run.reset()
         self.resets += 1
-        self._answers.clear()
         self.publish_status()     # first, so that the driver clears its loops before it answers
         self.publish()
         self._schedule()
@@ -463,12 +478,44 @@ class SimulatorNode(LockstepMixin, DiagnosticsMixin, Node):
             self.core.model, float(speed), math.inf if radius == 0 else float(radius),
             name_roots)
 
+    # --- status ---------------------------------------------------------------------------
+    def run_state(self):
+        """Return 'stopped' (capsized or diverged), 'paused' or 'running'."""
+        return self.run.phase.value
+
+    def publish_status(self):
+        """Publish ``sim_status`` (latched): run state, sim time, reason, resets."""
+        self.status_pub.publish(status_array(self.core, self.run.phase.value, self.resets,
+                                             self.stamp()))
+
+    def _measure_rtf(self):
+        """Achieved real-time factor since the last call (NaN when not measurable)."""
+        now = (time.monotonic(), self.core.t)
+        mark, self._rtf_mark = self._rtf_mark, now
+        if self.run.phase is not Phase.RUNNING or mark is None or now[0] - mark[0] < 0.05:
+            return math.nan
+        return (now[1] - mark[1]) / (now[0] - mark[0])
+
+    def status(self):
+        """(level, message, values) of the vehicle status (values are strings)."""
+        return vehicle_status(self.core, self.run, received=self.received, lost=self.lost,
+                              achieved_rtf=self.achieved_rtf)
+
+    def publish_diagnostics(self):
+        """Publish the vehicle status on /diagnostics; return the DiagnosticStatus."""
+        rtf = self._measure_rtf()
+        if not math.isnan(rtf) or self.run.phase is not Phase.RUNNING:
+            self.achieved_rtf = rtf
+        arr = diagnostic_array(f'{self.get_fully_qualified_name()}: vehicle',
+                               self.core.model.name, *self.status(), self.stamp())
+        self.diag_pub.publish(arr)
+        return arr.status[0]
+
     def close(self):
         """Stop the timers (called before the node is destroyed)."""
-        for timer in (self._timer, self._watchdog, self._diag_timer):
-            if timer is not None:
-                self.destroy_timer(timer)
-        self._timer = self._watchdog = None
+        for timer in self._timers + [self._diag_timer]:
+            self.destroy_timer(timer)
+        self._timers = []
 
 
 def main(argv=None):
