@@ -49,13 +49,13 @@ def _node(ctx, variant, rtf):
 
 def _spin(executor, node, wall):
     """Spin for ``wall`` s; return (CPU fraction, simulated s per wall s, overruns)."""
-    t_sim0, ov0 = node.core.t, node.overruns
+    t_sim0, ov0 = node.core.t, node.run.overruns
     c0, w0 = time.process_time(), time.monotonic()
     while time.monotonic() - w0 < wall:
         executor.spin_once(timeout_sec=0.01)
     dw = time.monotonic() - w0
     return ((time.process_time() - c0) / dw, (node.core.t - t_sim0) / dw,
-            node.overruns - ov0)
+            node.run.overruns - ov0)
 
 
 def _measure(make, wall=None, repeat=3):

@@ -32,7 +32,26 @@ from __future__ import annotations
 import enum
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Optional
+from typing import Callable, Optional, Protocol, Sequence
+
+
+class Stepped(Protocol):
+    """What a run control uses of :class:`mp3_sim.stepper.Stepper`."""
+
+    t: float            #: simulated time (s)
+    stopped: bool       #: True once a stop rule fired (until :meth:`restart`)
+
+    def advance(self) -> None:
+        """Integrate one publish period."""
+
+    def restart(self) -> None:
+        """Back to the initial state, a new stamp epoch."""
+
+    def set_input(self, which: int, value: float) -> bool:
+        """Set input ``which`` (0 steering torque N m, 1 drive force N); False if refused."""
+
+    def decay_stale_inputs(self, timeout: float, period: float) -> list[str]:
+        """Decay the inputs silent for more than ``timeout`` s; return their names."""
 
 
 class Phase(str, enum.Enum):
@@ -50,7 +69,7 @@ class WatchdogReport:
     action: str                  #: 'none', 'resend', 'report' (resend and log) or 'timeout'
     awaited_ns: int = 0          #: stamp of the state awaited (ns of simulated time)
     waited_s: float = 0.0        #: wall time waited so far (s)
-    missing: list = field(default_factory=list)   #: sources that have not answered
+    missing: list[str] = field(default_factory=list)   #: sources that have not answered
 
 
 class RunControl:
@@ -67,9 +86,10 @@ class RunControl:
     WAIT_REPORT = 1.0          # s (wall) of waiting before a lockstep wait is logged
     FREE_TICK = 1e-6           # s: the timer period of the free mode (always due)
 
-    def __init__(self, stepper, *, period: float, rtf: float, sources=(), max_catch_up: int,
-                 input_timeout: float, lockstep_timeout: float, paused: bool = False,
-                 clock: Callable[[], float] = time.monotonic):
+    def __init__(self, stepper: Stepped, *, period: float, rtf: float,
+                 sources: Sequence[str] = (), max_catch_up: int, input_timeout: float,
+                 lockstep_timeout: float, paused: bool = False,
+                 clock: Callable[[], float] = time.monotonic) -> None:
         """Start in ``paused`` or running (a stopped stepper makes it stopped)."""
         self.stepper = stepper
         self.period = float(period)
@@ -81,10 +101,10 @@ class RunControl:
         self.clock = clock
         self._paused = bool(paused)
         self.overruns = 0
-        self.stale: list = []            # names of the inputs that timed out
-        self._anchor: Optional[tuple] = None     # (wall, sim time) of the pacing reference
-        self._answers: dict = {}         # source -> (stamp ns, torque, force)
-        self._wait: Optional[tuple] = None       # (stamp ns awaited, wall time the wait began)
+        self.stale: list[str] = []       # names of the inputs that timed out
+        self._anchor: Optional[tuple[float, float]] = None   # (wall, sim time): pacing origin
+        self._answers: dict[str, tuple[int, float, float]] = {}  # source -> (ns, torque, force)
+        self._wait: Optional[tuple[int, float]] = None   # (stamp ns awaited, wall time begun)
 
     # --- state ----------------------------------------------------------------------------
     @property
@@ -115,7 +135,7 @@ class RunControl:
         """Return the stepper's time in ns (the stamp of the state it holds)."""
         return int(round(self.stepper.t * 1e9))
 
-    def timers(self) -> dict:
+    def timers(self) -> dict[str, Optional[float]]:
         """``{'step': period or None, 'watchdog': period or None}``: what the holder runs.
 
         Call after every transition; it also re-anchors the pacing and, in lockstep, starts
@@ -209,7 +229,7 @@ class RunControl:
         self._wait = (self.stamp_ns(), self.clock()) if not self.stepper.stopped else None
         return True
 
-    def waiting_for(self) -> list:
+    def waiting_for(self) -> list[str]:
         """Names of the lockstep sources whose answer to the current state is missing."""
         if self._wait is None:
             return []

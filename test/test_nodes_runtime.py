@@ -112,7 +112,7 @@ def test_lockstep_wait_is_reported_and_times_out_into_pause(ros_context, executo
     while not sim.paused and time.monotonic() < end:
         executor.spin_once(timeout_sec=0.1)
     assert sim.paused and sim.core.steps == 0          # it paused instead of hanging
-    assert sim._timer is None and sim._watchdog is None  # idle: no timer left
+    assert sim.run_timers == () and len(list(sim.timers)) == 1  # idle: only diagnostics
     _close(executor, sim)
 
 
@@ -151,7 +151,7 @@ def test_pause_mid_circle_at_real_time_freezes_the_driver_and_resumes_on_the_cir
     _spin_wall(executor, 2.0)
     assert (sim.core.t, drv.commands, drv.driver._int_roll, drv.driver._int_speed,
             drv.driver._int_yaw) == frozen           # nothing integrated, nothing sent
-    assert sim._timer is None                        # idle while paused
+    assert sim.run_timers == () and len(list(sim.timers)) == 1  # idle while paused
     _pause_service(sim, executor, False)
     track = []
     t_resume = sim.core.t
@@ -238,26 +238,26 @@ def test_stale_input_decays_to_zero_and_is_reported(ros_context):
     sim = _sim(ros_context, model='simplified', compiled=False, real_time_factor=0.0,
                start_paused=True, input_timeout=0.2)
     sim.core.set_input(0, 5.0)
-    sim._paused = False               # step by hand, without the timer
+    sim.run.resume()                  # step by hand, without the timer
     for _ in range(10):
         sim.tick()
-    assert sim.core.u[0] == 5.0 and not sim.stale     # fresh for 0.1 s
+    assert sim.core.u[0] == 5.0 and not sim.run.stale     # fresh for 0.1 s
     for _ in range(60):
         sim.tick()
-    assert sim.stale == ['steering_torque'] and abs(sim.core.u[0]) < 5.0 * math.exp(-3)
+    assert sim.run.stale == ['steering_torque'] and abs(sim.core.u[0]) < 5.0 * math.exp(-3)
     level, message, values = sim.status()
     assert level == 1 and 'stale input (steering_torque)' in message
     assert values['stale_inputs'] == 'steering_torque'
     sim.core.set_input(0, 1.0)
     sim.tick()
-    assert sim.core.u[0] == 1.0 and not sim.stale
+    assert sim.core.u[0] == 1.0 and not sim.run.stale
     sim.close()
     sim.destroy_node()
 
 
 def test_falling_behind_real_time_is_a_warning(ros_context):
     sim = _sim(ros_context, model='simplified', start_paused=True)
-    sim._paused = False
+    sim.run.resume()                  # running (as far as the status says), no timer
     sim.achieved_rtf = 0.48
     level, message, values = sim.status()
     assert level == 1 and 'achieved real-time factor 0.48 of 1' in message

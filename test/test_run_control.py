@@ -128,3 +128,35 @@ def test_the_watchdog_resends_reports_and_times_out():
     clock.now += 1.0
     assert run.watchdog().action == 'timeout' and run.phase is Phase.PAUSED
     assert run.timers() == {'step': None, 'watchdog': None}
+
+
+def test_paced_lockstep_needs_the_answer_and_the_time():
+    clock, st = Clock(), StubStepper()
+    run = _run(st, clock, sources=['driver'])
+    assert run.timers() == {'step': 0.01, 'watchdog': 0.1}
+    assert not run.answer('driver', run.stamp_ns(), 1.0, 0.0)   # answered, not yet due
+    clock.now += 0.01
+    assert run.try_step() and st.steps == 1 and st.inputs == {0: 1.0, 1: 0.0}
+    clock.now += 0.05                                           # due, not answered
+    assert not run.try_step() and st.steps == 1 and run.waiting_for() == ['driver']
+
+
+def test_a_rate_change_switches_between_paced_and_free():
+    clock, st = Clock(), StubStepper()
+    run = _run(st, clock)
+    run.set_rate(0.0)
+    assert run.mode == 'free' and run.timers()['step'] == 1e-6
+    assert run.tick() == 1 and run.tick() == 1 and st.steps == 2    # no wall time passed
+    run.set_rate(0.5)
+    assert run.mode == 'paced' and run.timers()['step'] == 0.01
+    assert run.tick() == 0
+    clock.now += 0.04                                           # 0.02 s of sim time due
+    assert run.tick() == 2 and st.steps == 4
+
+
+def test_a_stepper_stopped_at_start_is_a_stopped_run():
+    st = StubStepper()
+    st.stopped = True
+    run = _run(st, rtf=0.0, sources=['driver'])
+    assert run.phase is Phase.STOPPED and run.timers() == {'step': None, 'watchdog': None}
+    assert not run.answer('driver', run.stamp_ns(), 1.0, 1.0) and st.steps == 0

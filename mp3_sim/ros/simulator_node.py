@@ -159,7 +159,7 @@ class SimulatorNode(Node):
         self.resets = 0
         self._rtf_mark = None            # (wall, sim time) at the last diagnostics
         self.achieved_rtf = math.nan
-        self._timers = []                # the timers RunControl asked for
+        self._timers = {}                # 'step'/'watchdog' -> the timer RunControl asked for
         self._odom, self._wrenches = None, {}     # messages reused at every publish
         self._create_interfaces()
         self.visual = VisualPublisher(self, model)    # 3D: /robot_description, /tf
@@ -186,6 +186,11 @@ class SimulatorNode(Node):
         self.run.set_paused(value)
         self._schedule()
         self.publish_status()
+
+    @property
+    def run_timers(self):
+        """Names of the run timers running now ('step', 'watchdog'): none when idle."""
+        return tuple(sorted(self._timers))
 
     @property
     def rtf(self):
@@ -293,15 +298,14 @@ class SimulatorNode(Node):
     # --- time -----------------------------------------------------------------------------
     def _schedule(self):
         """Run the timers the run control asks for in its current phase and mode (or none)."""
-        for timer in self._timers:
+        for timer in self._timers.values():
             self.destroy_timer(timer)
-        self._timers = []
+        self._timers = {}
         self._rtf_mark = None
         periods = self.run.timers()
-        if periods['watchdog'] is not None:
-            self._timers.append(self.create_timer(periods['watchdog'], self._on_watchdog))
-        if periods['step'] is not None:
-            self._timers.append(self.create_timer(periods['step'], self._on_step))
+        for name, callback in (('watchdog', self._on_watchdog), ('step', self._on_step)):
+            if periods[name] is not None:
+                self._timers[name] = self.create_timer(periods[name], callback)
         if self.run.lockstep and self.run.phase is Phase.RUNNING and self.run.try_step():
             self._after_steps()
 
@@ -513,9 +517,9 @@ class SimulatorNode(Node):
 
     def close(self):
         """Stop the timers (called before the node is destroyed)."""
-        for timer in self._timers + [self._diag_timer]:
+        for timer in [*self._timers.values(), self._diag_timer]:
             self.destroy_timer(timer)
-        self._timers = []
+        self._timers = {}
 
 
 def main(argv=None):
