@@ -63,6 +63,28 @@ async def _receive(port, topics, per_topic):
     return got
 
 
+def _params(**kw):
+    from rclpy.parameter import Parameter
+
+    return [Parameter(k, value=v) for k, v in kw.items()]
+
+
+def _spinning(executor, action):
+    """Return ``action()``, run while ``executor`` spins in a thread (the client blocks)."""
+    stop = threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            executor.spin_once(timeout_sec=0.01)
+    spinner = threading.Thread(target=spin)
+    spinner.start()
+    try:
+        return action()
+    finally:
+        stop.set()
+        spinner.join()
+
+
 def _numbers(obj):
     if isinstance(obj, dict):
         return [v for x in obj.values() for v in _numbers(x)]
@@ -73,34 +95,20 @@ def _numbers(obj):
 
 def test_client_receives_finite_transforms_and_scene_of_a_running_simulation(ros_context,
                                                                               executor):
-    from rclpy.parameter import Parameter
-
     from mp3_analysis.ros.foxglove_bridge import FoxgloveNode
     from mp3_sim.ros.simulator_node import SimulatorNode
 
-    def params(**kw):
-        return [Parameter(k, value=v) for k, v in kw.items()]
-
-    sim = SimulatorNode(context=ros_context, parameter_overrides=params(
+    sim = SimulatorNode(context=ros_context, parameter_overrides=_params(
         model='simplified', real_time_factor=0.0, initial_speed=8.0, compiled=False))
-    fox = FoxgloveNode(context=ros_context, parameter_overrides=params(
+    fox = FoxgloveNode(context=ros_context, parameter_overrides=_params(
         model='simplified', port=0, rate=20.0))
     for n in (sim, fox):
         executor.add_node(n)
-    stop = threading.Event()
-
-    def spin():
-        while not stop.is_set():
-            executor.spin_once(timeout_sec=0.01)
-
-    spinner = threading.Thread(target=spin)
-    spinner.start()
     try:
-        got = asyncio.run(_receive(fox.port, ['/tf', '/scene', '/mp3/plot/speed',
-                                              '/mp3/plot/roll', '/mp3/steering_torque'], 2))
+        got = _spinning(executor, lambda: asyncio.run(_receive(
+            fox.port, ['/tf', '/scene', '/mp3/plot/speed', '/mp3/plot/roll',
+                       '/mp3/steering_torque'], 2)))
     finally:
-        stop.set()
-        spinner.join()
         fox.close()
         sim.close()
     bodies = {b.name for b in sim.core.model.bodies()}
@@ -222,43 +230,25 @@ def test_executable_serves_a_running_simulator_executable():
 def test_bridge_without_parameters_follows_the_simulator_and_its_restart(ros_context,
                                                                            executor):
     """No parameters: the simulator's model is drawn, and another one after a restart."""
-    from rclpy.parameter import Parameter
-
     from conftest import spin_until
     from mp3_analysis.ros.foxglove_bridge import FoxgloveNode
     from mp3_sim.ros.simulator_node import SimulatorNode
 
     def sim_with(model):
-        return SimulatorNode(context=ros_context, parameter_overrides=[
-            Parameter('model', value=model), Parameter('real_time_factor', value=1.0),
-            Parameter('compiled', value=False)])
+        return SimulatorNode(context=ros_context, parameter_overrides=_params(
+            model=model, real_time_factor=1.0, compiled=False))
 
     def served(port):
-        return asyncio.run(_receive(port, ['/tf', '/scene'], 1))
-
-    def spinning(action):
-        stop = threading.Event()
-
-        def spin():
-            while not stop.is_set():
-                executor.spin_once(timeout_sec=0.01)
-        spinner = threading.Thread(target=spin)
-        spinner.start()
-        try:
-            return action()
-        finally:
-            stop.set()
-            spinner.join()
+        return _spinning(executor, lambda: asyncio.run(_receive(port, ['/tf', '/scene'], 1)))
 
     sim = sim_with('simplified')
-    fox = FoxgloveNode(context=ros_context, parameter_overrides=[Parameter('port', value=0),
-                                                                 Parameter('rate', value=20.0)])
-    pinned = FoxgloveNode(context=ros_context, parameter_overrides=[
-        Parameter('port', value=0), Parameter('model', value='simplified')])
+    fox = FoxgloveNode(context=ros_context, parameter_overrides=_params(port=0, rate=20.0))
+    pinned = FoxgloveNode(context=ros_context, parameter_overrides=_params(
+        port=0, model='simplified'))
     for n in (sim, fox, pinned):
         executor.add_node(n)
     try:
-        got = spinning(lambda: served(fox.port))
+        got = served(fox.port)
         simplified = {b.name for b in sim.core.model.bodies()}
         assert fox.model.name == sim.core.model.name
         assert {t['childFrameId'] for t in got['/tf'][0]['transforms']} == simplified
@@ -270,7 +260,7 @@ def test_bridge_without_parameters_follows_the_simulator_and_its_restart(ros_con
         executor.add_node(sim)
         assert spin_until(executor, lambda: fox.model.name == sim.core.model.name,
                           max_spins=2000)
-        got = spinning(lambda: served(fox.port))
+        got = served(fox.port)
         full = {b.name for b in sim.core.model.bodies()}
         assert {t['childFrameId'] for t in got['/tf'][0]['transforms']} == full
         # an explicit model wins over the simulator's

@@ -322,18 +322,26 @@ def test_rider_input_file_source_starts_when_the_simulator_subscribes(ros_contex
     listener.destroy_node()
 
 
-def test_an_input_burst_is_queued_not_lost(ros_context, executor):
+def _burst_rig(ctx, executor):
+    """Return (paused simulator, node, its steering_torque publisher), matched."""
     from rclpy.node import Node
     from std_msgs.msg import Float64
 
     from mp3_sim.ros.node_common import INPUT_QOS
 
-    sim = _sim(ros_context, model='simplified', compiled=False, start_paused=True)
-    helper = Node('burst', namespace='/mp3', context=ros_context)
+    sim = _sim(ctx, model='simplified', compiled=False, start_paused=True)
+    helper = Node('burst', namespace='/mp3', context=ctx)
     pub = helper.create_publisher(Float64, 'steering_torque', INPUT_QOS)
     for n in (sim, helper):
         executor.add_node(n)
     assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    return sim, helper, pub
+
+
+def test_an_input_burst_is_queued_not_lost(ros_context, executor):
+    from std_msgs.msg import Float64
+
+    sim, helper, pub = _burst_rig(ros_context, executor)
     burst = 900                   # a 10 kHz source during one 100 Hz publish period is 100
     for i in range(burst):
         pub.publish(Float64(data=0.001 * (i + 1)))
@@ -343,6 +351,7 @@ def test_an_input_burst_is_queued_not_lost(ros_context, executor):
     values = sim.status()[2]
     assert values['inputs_received'] == str(burst) and values['lost_inputs'] == '0'
     _close(executor, sim)
+    helper.destroy_node()
     helper.destroy_node()
 
 
@@ -428,17 +437,9 @@ def test_stamped_input_outside_lockstep_is_ignored(ros_context):
 
 def test_a_burst_that_overflows_the_queue_counts_what_it_lost(ros_context, executor):
     """Lost inputs are the gaps in the publisher's sequence numbers: taken + lost = sent."""
-    from rclpy.node import Node
     from std_msgs.msg import Float64
 
-    from mp3_sim.ros.node_common import INPUT_QOS
-
-    sim = _sim(ros_context, model='simplified', compiled=False, start_paused=True)
-    helper = Node('burst', namespace='/mp3', context=ros_context)
-    pub = helper.create_publisher(Float64, 'steering_torque', INPUT_QOS)
-    for n in (sim, helper):
-        executor.add_node(n)
-    assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    sim, helper, pub = _burst_rig(ros_context, executor)
     sent = 0
     for chunk in (800, 1200, 700):    # the 1000-deep queue overflows on the second chunk
         for _ in range(chunk):

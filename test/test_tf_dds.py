@@ -52,21 +52,29 @@ def _ground_poses(static, moving):
     return out
 
 
-def test_a_tf2_subscriber_gets_the_model_body_poses(ros_context, executor):
-    """A TFMessage subscriber of /tf and /tf_static: every body at Model.body_poses, 1e-9."""
+def _tf_listener(ctx, executor):
+    """Subscribe a node to /tf and /tf_static (latched); return their message lists."""
     from rclpy.node import Node
-    from rclpy.parameter import Parameter
     from tf2_msgs.msg import TFMessage
 
-    from mp3_sim.integrators import Layout
-    from mp3_sim.ros.simulator_node import SimulatorNode
     from mp3_sim.ros.visual import LATCHED
 
-    listener = Node('tf_listener', context=ros_context)
+    listener = Node('tf_listener', context=ctx)
     moving, static = [], []
     listener.create_subscription(TFMessage, '/tf', moving.append, 100)
     listener.create_subscription(TFMessage, '/tf_static', static.append, LATCHED)
     executor.add_node(listener)
+    return moving, static
+
+
+def test_a_tf2_subscriber_gets_the_model_body_poses(ros_context, executor):
+    """A TFMessage subscriber of /tf and /tf_static: every body at Model.body_poses, 1e-9."""
+    from rclpy.parameter import Parameter
+
+    from mp3_sim.integrators import Layout
+    from mp3_sim.ros.simulator_node import SimulatorNode
+
+    moving, static = _tf_listener(ros_context, executor)
     sim = SimulatorNode(context=ros_context, parameter_overrides=[
         Parameter('model', value='simplified'), Parameter('start_paused', value=False),
         Parameter('real_time_factor', value=0.0), Parameter('compiled', value=False)])
@@ -92,18 +100,10 @@ def test_a_tf2_subscriber_gets_the_model_body_poses(ros_context, executor):
 
 def test_simulator_executable_publishes_tf_for_every_body(ros_context, executor):
     """Only `simulator` running: a TFMessage subscriber gets a frame for every body."""
-    from rclpy.node import Node
-    from tf2_msgs.msg import TFMessage
-
     from mp3_sim.model import Model
-    from mp3_sim.ros.visual import LATCHED
     from mp3_sim.vehicle_params import load_vehicle
 
-    listener = Node('tf_listener', context=ros_context)
-    moving, static = [], []
-    listener.create_subscription(TFMessage, '/tf', moving.append, 100)
-    listener.create_subscription(TFMessage, '/tf_static', static.append, LATCHED)
-    executor.add_node(listener)
+    moving, static = _tf_listener(ros_context, executor)
     proc = subprocess.Popen([_exe('simulator'), '--ros-args', '-p', 'model:=simplified'],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:

@@ -27,6 +27,7 @@ import rclpy
 # turn programming errors into one-line 'bad input' exits.
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.context import Context
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
                               ParameterException)
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
@@ -59,6 +60,13 @@ INPUT_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000,
 LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+#: Event callbacks of the simulator's publishers: none. rclpy's defaults (a warning when a
+#: subscription of incompatible QoS or type appears) put two waitables per publisher in the wait
+#: set that the executor rebuilds in Python at every spin: ~30 for the simulator, a large share
+#: of its CPU at 100 Hz. The subscribing side (ros2 topic echo, RViz, the other nodes) reports
+#: the same incompatibility with its own default callbacks.
+NO_PUBLISHER_EVENTS = PublisherEventCallbacks(use_default_callbacks=False)
 
 _KIND_NAMES = {bool: 'bool', int: 'integer', float: 'double', str: 'string',
                'str_list': 'string array', 'float_list': 'double array'}

@@ -87,7 +87,7 @@ from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension
+from std_msgs.msg import Float64, Float64MultiArray
 from std_srvs.srv import SetBool, Trigger
 
 from mp3_stability_interfaces.srv import Linearize
@@ -97,22 +97,16 @@ from mp3_sim.model import Model
 from mp3_sim.run_control import Phase, RunControl
 from mp3_sim.errors import InputError
 from mp3_sim.input_loss import SequenceLossCounter
-from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS, Params,
-                                     run, STATE_QOS)
+from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS,
+                                     NO_PUBLISHER_EVENTS, Params, run, STATE_QOS)
 from mp3_sim.ros.interfaces import modal_analysis_message
 from mp3_sim.modes import name_roots
 from mp3_sim.ros.simulator_diagnostics import diagnostic_array, status_array, vehicle_status
 from mp3_sim.ros.simulator_params import read_parameters
+from mp3_sim.ros.state_streams import StateStreams
 from mp3_sim.ros.visual import VisualPublisher
 from mp3_sim.stepper import INPUT_NAMES, straight_stepper
 from mp3_sim.vehicle_params import load_vehicle
-
-
-def _quaternion(roll, yaw):
-    """Quaternion (x, y, z, w) of yaw about z then roll about the rolled x axis."""
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return sr * cy, sr * sy, cr * sy, cr * cy
 
 
 class SimulatorNode(Node):
@@ -153,16 +147,18 @@ class SimulatorNode(Node):
                               lockstep_timeout=cfg['lockstep_timeout'],
                               paused=cfg['start_paused'])
         self.wheels = list(model.defn.tyre_labels)
-        self._state_label = ','.join(self.core.layout.names())
         self.lost = 0                    # input messages lost (sequence gaps + rmw events)
         self.received = 0                # input messages taken (all three input topics)
         self.resets = 0
         self._rtf_mark = None            # (wall, sim time) at the last diagnostics
         self.achieved_rtf = math.nan
-        self._timers = {}                # 'step'/'watchdog' -> the timer RunControl asked for
-        self._odom, self._wrenches = None, {}     # messages reused at every publish
+        self._run_timers = {}            # 'step'/'watchdog' -> the timer RunControl asked for
         self._create_interfaces()
         self.visual = VisualPublisher(self, model)    # 3D: /robot_description, /tf
+        self.streams = StateStreams(self.core, {
+            'clock': self.clock_pub, 'joint_states': self.joint_pub,
+            'model_state': self.state_pub, 'odom': self.odom_pub, 'tyres': self.tyre_pubs},
+            self.visual)
         self._diag_timer = self.create_timer(cfg['diagnostics_period'],
                                              self.publish_diagnostics)
         self.get_logger().info(
@@ -190,7 +186,7 @@ class SimulatorNode(Node):
     @property
     def run_timers(self):
         """Names of the run timers running now ('step', 'watchdog'): none when idle."""
-        return tuple(sorted(self._timers))
+        return tuple(sorted(self._run_timers))
 
     @property
     def rtf(self):
@@ -233,14 +229,17 @@ class SimulatorNode(Node):
         for cls, topic, cb in topics:
             self.create_subscription(cls, topic, self._counted(topic, cb), INPUT_QOS,
                                      event_callbacks=lost)
-        self.joint_pub = self.create_publisher(JointState, 'joint_states', STATE_QOS)
-        self.state_pub = self.create_publisher(Float64MultiArray, 'model_state', STATE_QOS)
-        self.odom_pub = self.create_publisher(Odometry, 'odom', STATE_QOS)
-        self.tyre_pubs = {w: self.create_publisher(WrenchStamped, f'tyre/{w}', STATE_QOS)
-                          for w in self.wheels}
-        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.status_pub = self.create_publisher(DiagnosticArray, 'sim_status', LATCHED_QOS)
-        self.clock_pub = self.create_publisher(Clock, '/clock', 10)
+        quiet = {'event_callbacks': NO_PUBLISHER_EVENTS}
+        self.joint_pub = self.create_publisher(JointState, 'joint_states', STATE_QOS, **quiet)
+        self.state_pub = self.create_publisher(Float64MultiArray, 'model_state', STATE_QOS,
+                                               **quiet)
+        self.odom_pub = self.create_publisher(Odometry, 'odom', STATE_QOS, **quiet)
+        self.tyre_pubs = {w: self.create_publisher(WrenchStamped, f'tyre/{w}', STATE_QOS,
+                                                   **quiet) for w in self.wheels}
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10, **quiet)
+        self.status_pub = self.create_publisher(DiagnosticArray, 'sim_status', LATCHED_QOS,
+                                                **quiet)
+        self.clock_pub = self.create_publisher(Clock, '/clock', 10, **quiet)
         self.create_service(Trigger, '~/reset', self.on_reset)
         self.create_service(SetBool, '~/pause', self.on_pause)
         self.create_service(Linearize, '~/linearize', self.on_linearize)
@@ -298,14 +297,14 @@ class SimulatorNode(Node):
     # --- time -----------------------------------------------------------------------------
     def _schedule(self):
         """Run the timers the run control asks for in its current phase and mode (or none)."""
-        for timer in self._timers.values():
+        for timer in self._run_timers.values():
             self.destroy_timer(timer)
-        self._timers = {}
+        self._run_timers = {}
         self._rtf_mark = None
         periods = self.run.timers()
         for name, callback in (('watchdog', self._on_watchdog), ('step', self._on_step)):
             if periods[name] is not None:
-                self._timers[name] = self.create_timer(periods[name], callback)
+                self._run_timers[name] = self.create_timer(periods[name], callback)
         if self.run.lockstep and self.run.phase is Phase.RUNNING and self.run.try_step():
             self._after_steps()
 
@@ -363,58 +362,10 @@ class SimulatorNode(Node):
 
     # --- outputs --------------------------------------------------------------------------
     def publish(self):
-        """Publish /clock, joint_states, model_state, odom and the tyre forces (all finite)."""
-        core = self.core
-        if not np.all(np.isfinite(core.state)):
-            return
-        stamp = self.stamp()
-        self.clock_pub.publish(Clock(clock=stamp))
-        out = core.outputs()
-        names, q, qd = core.joints(out, floating_base=False)
-        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
-            return
-        js = JointState(name=names, position=[float(v) for v in q],
-                        velocity=[float(v) for v in qd])
-        js.header.stamp = stamp
-        self.joint_pub.publish(js)
-        self.visual.publish(core.state, stamp, out['q_full'])
-        arr = Float64MultiArray(data=[float(v) for v in core.state])
-        arr.layout.dim = [MultiArrayDimension(label=self._state_label, size=len(core.state),
-                                              stride=len(core.state))]
-        self.state_pub.publish(arr)
-        self.odom_pub.publish(self._odometry(stamp))
-        for w, pub in self.tyre_pubs.items():
-            vals = [float(out.get(f'{w}.{k}', 0.0)) for k in ('fx', 'fy', 'fz', 'mx', 'my',
-                                                                'mz')]
-            if not all(math.isfinite(v) for v in vals):
-                continue
-            msg = self._wrenches.get(w)
-            if msg is None:           # built once: nested rclpy messages are slow to build
-                msg = self._wrenches[w] = WrenchStamped()
-                msg.header.frame_id = f'{w}_contact'
-            msg.header.stamp = stamp
-            f, t = msg.wrench.force, msg.wrench.torque
-            f.x, f.y, f.z, t.x, t.y, t.z = vals
-            pub.publish(msg)
-
-    def _odometry(self, stamp):
-        """nav_msgs/Odometry of the rear contact: pose from x, y, yaw, roll; body twist."""
-        core = self.core
-        pose = core.parts()[0]
-        if self._odom is None:        # built once, then updated in place
-            self._odom = Odometry()
-            self._odom.header.frame_id = 'odom'
-            self._odom.child_frame_id = 'base_link'
-        od = self._odom
-        od.header.stamp = stamp
-        od.pose.pose.position.x, od.pose.pose.position.y = float(pose[0]), float(pose[1])
-        qx, qy, qz, qw = _quaternion(core.value('phi'), float(pose[2]))
-        o = od.pose.pose.orientation
-        o.x, o.y, o.z, o.w = qx, qy, qz, qw
-        tw = od.twist.twist
-        tw.linear.x, tw.linear.y = core.value('u'), core.value('v')
-        tw.angular.x, tw.angular.z = core.value('phi_dot'), core.value('r')
-        return od
+        """Publish /clock, joint_states, /tf, model_state, odom and the tyre forces (finite)."""
+        ns = self._stamp_ns()
+        sec, nanosec = ns // 1_000_000_000, ns % 1_000_000_000
+        self.streams.publish(sec, nanosec, Time(sec=sec, nanosec=nanosec))
 
     # --- services -------------------------------------------------------------------------
     def on_reset(self, _req, resp):
@@ -517,9 +468,9 @@ class SimulatorNode(Node):
 
     def close(self):
         """Stop the timers (called before the node is destroyed)."""
-        for timer in [*self._timers.values(), self._diag_timer]:
+        for timer in [*self._run_timers.values(), self._diag_timer]:
             self.destroy_timer(timer)
-        self._timers = {}
+        self._run_timers = {}
 
 
 def main(argv=None):

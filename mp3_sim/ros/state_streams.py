@@ -1,0 +1,110 @@
+# Copyright 2026 mp3_stability contributors
+# SPDX-License-Identifier: Apache-2.0
+"""The simulator's state streams, published at every publish period (100 Hz by default).
+
+``/clock``, ``joint_states``, ``model_state``, ``odom`` and ``tyre/<wheel>`` (the interface is
+in :mod:`mp3_sim.ros.simulator_node`), each a
+:class:`mp3_sim.ros.serialized.SerializedTemplate` built at the first publish: the names,
+frame ids and sizes are fixed for a model, so only the doubles and the stamp are written.
+Nothing non-finite is published: a non-finite state sends nothing, non-finite joint values
+send only ``/clock``, a wheel whose forces are not finite is skipped. The values (and the
+indices they are read at) are computed once here rather than by name at every publish.
+"""
+
+import math
+
+import numpy as np
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension
+from geometry_msgs.msg import WrenchStamped
+
+from mp3_sim.ros.serialized import SerializedTemplate
+
+WRENCH_KEYS = ('fx', 'fy', 'fz', 'mx', 'my', 'mz')
+ODOM_STATES = ('phi', 'u', 'v', 'phi_dot', 'r')
+
+
+def _quaternion(roll, yaw):
+    """Quaternion (x, y, z, w) of yaw about z then roll about the rolled x axis."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return sr * cy, sr * sy, cr * sy, cr * cy
+
+
+class StateStreams:
+    """Publish the state streams of a :class:`mp3_sim.stepper.Stepper` (``core``).
+
+    ``pubs``: the rclpy publishers by stream (``clock``, ``joint_states``, ``model_state``,
+    ``odom``, and ``tyres`` a dict wheel -> publisher); ``visual`` the node's
+    :class:`mp3_sim.ros.visual.VisualPublisher` (``/tf``, sent between joint_states and
+    model_state as before).
+    """
+
+    def __init__(self, core, pubs, visual):
+        """Keep the publishers; the templates are built at the first :meth:`publish`."""
+        self.core, self.pubs, self.visual = core, pubs, visual
+        self._ix = [core.model.index(n) for n in ODOM_STATES]
+        self._t = None                    # stream -> SerializedTemplate
+
+    def _templates(self, names):
+        """Build the templates (``names``: the joint names of joint_states)."""
+        core = self.core
+        clock = Clock()
+        js = JointState(name=list(names))
+        n = len(core.state)
+        arr = Float64MultiArray()
+        arr.layout.dim = [MultiArrayDimension(label=','.join(core.layout.names()), size=n,
+                                              stride=n)]
+        od = Odometry(child_frame_id='base_link')
+        od.header.frame_id = 'odom'
+        p, o, tw = od.pose.pose.position, od.pose.pose.orientation, od.twist.twist
+        t = {'clock': SerializedTemplate(clock, [], [clock.clock]),
+             'joint_states': SerializedTemplate(
+                 js, [(js, 'position', len(names)), (js, 'velocity', len(names))],
+                 [js.header.stamp]),
+             'model_state': SerializedTemplate(arr, [(arr, 'data', n)]),
+             'odom': SerializedTemplate(
+                 od, [(p, 'x', None), (p, 'y', None)] + [(o, c, None) for c in 'xyzw']
+                 + [(tw.linear, 'x', None), (tw.linear, 'y', None),
+                    (tw.angular, 'x', None), (tw.angular, 'z', None)],
+                 [od.header.stamp])}
+        self._tyres = {}
+        for w in self.pubs['tyres']:
+            msg = WrenchStamped()
+            msg.header.frame_id = f'{w}_contact'
+            f, m = msg.wrench.force, msg.wrench.torque
+            t[w] = SerializedTemplate(msg, [(f, c, None) for c in 'xyz']
+                                      + [(m, c, None) for c in 'xyz'], [msg.header.stamp])
+            self._tyres[w] = [f'{w}.{k}' for k in WRENCH_KEYS]
+        self._t = t
+
+    def publish(self, sec, nanosec, stamp):
+        """Publish every stream at the current state, stamped ``sec``, ``nanosec``.
+
+        ``stamp``: the same stamp as a builtin_interfaces/Time (for /tf's first publish).
+        """
+        core = self.core
+        if not np.all(np.isfinite(core.state)):
+            return
+        out = core.outputs()
+        names, q, qd = core.joints(out, floating_base=False)
+        if self._t is None:
+            self._templates(names)
+        t, pubs = self._t, self.pubs
+        pubs['clock'].publish(t['clock'].serialize((), sec, nanosec))
+        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+            return
+        pubs['joint_states'].publish(t['joint_states'].serialize(np.r_[q, qd], sec, nanosec))
+        self.visual.publish(core.state, stamp, out['q_full'])
+        pubs['model_state'].publish(t['model_state'].serialize(core.state))
+        pose, x, _z = core.parts()
+        phi, u, v, phi_dot, r = (float(x[i]) for i in self._ix)
+        pubs['odom'].publish(t['odom'].serialize(
+            (float(pose[0]), float(pose[1]), *_quaternion(phi, float(pose[2])), u, v,
+             phi_dot, r), sec, nanosec))
+        for w, keys in self._tyres.items():
+            vals = [float(out.get(k, 0.0)) for k in keys]
+            if all(math.isfinite(v) for v in vals):
+                pubs['tyres'][w].publish(t[w].serialize(vals, sec, nanosec))
