@@ -172,10 +172,20 @@ class Player:
             self.loops += 1
             self._offset += self.loop_shift_ns
 
+    def prepare(self) -> None:
+        """Open the recording and load its first message, before the clock starts.
+
+        Opening the reader and reading the first chunk takes milliseconds; done after
+        :meth:`start` anchored the wall time, it made the first message late and the first
+        recorded gap short by as much.
+        """
+        if not self.started and self._next is None and not self.finished:
+            self._advance()
+
     def start(self, now_ns: int) -> None:
-        """Start playback at wall (monotonic) time ``now_ns``."""
+        """Start playback at wall (monotonic) time ``now_ns`` (:meth:`prepare` first)."""
+        self.prepare()
         self._start_wall = int(now_ns)
-        self._advance()
 
     @property
     def started(self) -> bool:

@@ -47,6 +47,20 @@ def test_schedule_follows_recorded_time_and_rate(recording):
     assert player.finished and player.due(10**13) == []
 
 
+def test_prepared_player_anchors_its_clock_after_reading(recording):
+    from mp3_driver.replay import Player
+
+    player = Player(recording, rate=2.0)
+    player.prepare()                           # reads the file: no clock yet
+    assert not player.started and player.next_due_wall() is None
+    player.start(7 * MS)
+    assert player.next_due_wall() == 7 * MS    # the first message is due at the start
+    assert player.next_due_wall() == 7 * MS    # (prepare again changes nothing)
+    player.prepare()
+    assert [lt for _t, lt, _d in player.due(7 * MS)] == [1_000 * MS]
+    assert player.next_due_wall() == 7 * MS + 1 // 2      # state 0 at +1 ns of recording
+
+
 def test_selection_remap_and_loop(recording):
     from mp3_driver.replay import parse_remaps, Player
 
@@ -180,3 +194,72 @@ def test_node_leaves_out_uninstalled_types_unless_selected(ros_context, tmp_path
     with pytest.raises(InputError, match='tf2_msgs'):
         ReplayNode(context=ros_context, parameter_overrides=[
             Parameter('file', value=str(path)), Parameter('topics', value=['/tf'])])
+
+
+def _gap_errors_ms(recorded_ns, received_ns):
+    """Per gap: received spacing minus recorded spacing (ms)."""
+    import numpy as np
+
+    return (np.diff(np.asarray(received_ns, float))
+            - np.diff(np.asarray(recorded_ns, float))) * 1e-6
+
+
+@pytest.mark.ros
+def test_executable_replay_keeps_the_recorded_clock_spacing_within_5_ms(ros_context, executor,
+                                                                          tmp_path):
+    """An analysis-style recording (/clock and joint_states at irregular 4-16 ms spacing).
+
+    Replayed by the ``replay`` executable (its own process): the spacing of /clock as the
+    subscriber's middleware receives it (``received_timestamp``) follows the recorded log-time
+    spacing within 5 ms at every gap (the publisher's own ``source_timestamp`` as well).
+    """
+    import os
+    import subprocess
+
+    import numpy as np
+    from ament_index_python.packages import get_package_prefix
+    from rclpy.node import Node
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import JointState
+
+    from mp3_analysis.ros.mcap_ros import RosMcapLogger
+
+    rng = np.random.default_rng(7)
+    gaps = rng.integers(4 * MS, 16 * MS, size=249)
+    log_ns = 5_000 * MS + np.concatenate([[0], np.cumsum(gaps)])
+    path = tmp_path / 'analysis.mcap'
+    with RosMcapLogger(path) as log:
+        for t in log_ns.tolist():
+            clock = Clock()
+            clock.clock.sec, clock.clock.nanosec = divmod(t, 1_000_000_000)
+            log.write_ros('/clock', clock, t)
+            state = JointState(name=['phi'], position=[1e-9 * t])
+            state.header.stamp = clock.clock
+            log.write_ros('/mp3/joint_states', state, t)
+    listener = Node('clock_listener', namespace='/mp3', context=ros_context)
+    got = []              # (stamp in the message, received, source timestamp) ns
+    listener.create_subscription(
+        Clock, '/clock', lambda m, info: got.append((
+            m.clock.sec * 1_000_000_000 + m.clock.nanosec, info['received_timestamp'],
+            info['source_timestamp'])), 1000)
+    listener.create_subscription(JointState, 'joint_states', lambda _m: None, 1000)
+    executor.add_node(listener)
+    exe = os.path.join(get_package_prefix('mp3_stability'), 'lib', 'mp3_stability', 'replay')
+    proc = subprocess.Popen([exe, '--ros-args', '-p', f'file:={path}',
+                             '-p', 'wait_for_subscribers:=1'],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        assert spin_until(executor, lambda: len(got) == len(log_ns) or proc.poll() is not None,
+                          max_spins=20000, step=0.01)
+        assert proc.wait(timeout=30) == 0, proc.stderr.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        listener.destroy_node()
+    assert [g[0] for g in got] == log_ns.tolist()          # every one, in order
+    for column, what in ((1, 'received'), (2, 'source')):
+        err = np.abs(_gap_errors_ms(log_ns, [g[column] for g in got]))
+        print(f'/clock spacing, {what}: |error| median {np.median(err):.3f} ms, '
+              f'max {err.max():.3f} ms over {err.size} gaps')
+        assert err.max() <= 5.0, (what, np.median(err), err.max())

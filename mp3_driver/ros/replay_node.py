@@ -16,14 +16,24 @@ Parameters (``config/ros/replay.yaml``):
   times, so that nodes with ``use_sim_time`` follow the ride;
 - ``wait_for_subscribers`` (integer >= 0): hold the start until each publisher has that many
   subscribers (0: start at once), so that nothing is sent before the graph is connected;
-- ``tick_period`` (double, s): how often due messages are sent (timing resolution);
+- ``tick_period`` (double, s): how often the node looks for due messages before the start
+  and, with ``publish_clock``, how often ``/clock`` is sent; while playing, the next tick is
+  set for the moment the next message falls due (so a message goes out when due, within the
+  machine's wake-up latency, not up to a tick late, and an idle gap costs no CPU);
 - ``qos_depth`` (integer > 0): publisher history depth (reliable, volatile).
+
+The recording is opened and its first message read before the clock starts, the objects
+alive after start-up are frozen out of the garbage collector (``gc.freeze``), and each tick
+is set for the next message's due time: on a quiet machine the spacing of the replayed
+messages follows the recorded log times within a millisecond (``test/test_replay.py``
+checks 5 ms at every gap of /clock).
 
 Publishers get the recorded types (``pkg/msg/Type`` imported from the schema name) and send
 the recorded CDR bytes unchanged. Timing runs on the steady clock, never on ``/clock``, which
 this node may itself be publishing.
 """
 
+import gc
 import time
 
 from rclpy.clock import Clock, ClockType
@@ -68,6 +78,7 @@ class ReplayNode(Node):
         depth = p.get('qos_depth', 1000, int, positive, '> 0')
         p.check_unknown()
         self.player = Player(path, topics, remap=remap, rate=rate, loop=loop)
+        self._period_ns = int(round(period * 1e9))
         if not topics:       # all topics: leave out those whose type is not installed here
             missing = [t for t in self.player.topics
                        if not _installed(self.player.publications[remap.get(t, t)])]
@@ -76,6 +87,7 @@ class ReplayNode(Node):
                                        'not installed (select them to get an error)')
                 self.player = Player(path, [t for t in self.player.topics if t not in missing],
                                      remap=remap, rate=rate, loop=loop)
+        self.player.prepare()        # the file opened and read before the clock starts
         self.pubs = {}
         for topic, type_name in sorted(self.player.publications.items()):
             self.pubs[topic] = self.create_publisher(message_class(type_name), topic, depth)
@@ -86,6 +98,11 @@ class ReplayNode(Node):
         self.finished = False
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._timer = self.create_timer(period, self.tick, clock=self._steady)
+        # Whatever is alive now (modules, the node, rclpy) lives to the end: frozen out of the
+        # collector, a full collection during the ride walks only the few objects made since;
+        # a full walk of everything took 3-10 ms, a late message the size of the tolerance.
+        gc.collect()
+        gc.freeze()
         self.get_logger().info(
             f'replaying {path} ({len(self.pubs)} topics, rate {rate:g}'
             f'{", looping" if loop else ""})')
@@ -118,7 +135,23 @@ class ReplayNode(Node):
         if self.player.finished:
             self._finished_at = now_ns
             self.get_logger().info(f'replay finished: {self.player.published} messages')
+        self._reschedule()
         return len(due)
+
+    MAX_TICK_NS = 100_000_000     # a tick at least every 0.1 s (the end, a parameter change)
+
+    def _reschedule(self):
+        """Set the next tick for when the next message falls due (``tick_period`` with /clock)."""
+        nxt = self.player.next_due_wall()
+        if nxt is None:
+            period = self._period_ns if not self.player.finished else self.MAX_TICK_NS
+        else:
+            period = min(max(nxt - time.monotonic_ns(), 1_000), self.MAX_TICK_NS)
+            if self.clock_pub is not None:
+                period = min(period, self._period_ns)
+        if period != self._timer.timer_period_ns:
+            self._timer.timer_period_ns = period
+        self._timer.reset()
 
     def close(self):
         """Stop the timer (called before the node is destroyed)."""
