@@ -40,8 +40,11 @@ from typing import IO, Any, Literal, cast
 from mcap.writer import CompressionType, Writer
 # The CDR encoder that mcap_ros2's own writer uses; it works from the .msg text alone, so the
 # core writes ROS messages without rclpy (mcap-ros2-support is pinned in requirements.txt).
-# Private module: mcap-ros2-support's public API offers it only through its Writer, which owns
-# the mcap writer (and so the chunking and crash-safety of McapLogger); pinned for that reason.
+# Private module: mcap-ros2-support's public API (0.6.0: mcap_ros2.writer.Writer) encodes only
+# inside its Writer, which creates and owns the mcap writer, so it cannot be composed with
+# McapLogger's own (its chunking and crash safety). Upstream prefers such composition to
+# exposing the wrapped writer (https://github.com/foxglove/mcap/pull/1215) and has none yet;
+# pinned in requirements.txt for that reason.
 from mcap_ros2._dynamic import serialize_dynamic
 import yaml
 

@@ -22,10 +22,13 @@ import sys
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                  ParameterType, SetParametersResult)
 import rclpy
-# Private module, no public alias: rclpy raises RCLError (a RuntimeError) for rcl failures but
-# defines it only in its extension (since ros2/rclpy#478); catching RuntimeError instead would
-# turn programming errors into one-line 'bad input' exits.
-from rclpy._rclpy_pybind11 import RCLError
+# rclpy raises RCLError (a RuntimeError) for rcl failures, e.g. a malformed params file, but
+# rclpy.exceptions has no alias of it: the class exists only in the C extension, where
+# ros2/rclpy#478 put it for https://github.com/ros2/rclpy/issues/31. Taken through the
+# implementation singleton, as rclpy's own modules (rclpy.action.server) do, rather than from
+# the private extension module; catching RuntimeError instead would turn programming errors
+# into one-line 'bad input' exits.
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy_impl
 from rclpy.context import Context
 from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
@@ -39,6 +42,7 @@ import yaml
 from mp3_sim.errors import InputError
 from mp3_sim.message_types import split_type
 
+RCLError = _rclpy_impl.RCLError
 DEFAULT_NAMESPACE = '/mp3'
 
 # The argv of the running executable (set by run()): the parameter names a user gave, checked
@@ -104,6 +108,7 @@ class Params:
         self.node = node
         self.on_change = on_change
         self.specs = {}            # name -> (kind, check, accepted)
+        self._probing = False      # True while _override reads an override
         node.add_on_set_parameters_callback(self._validate)
         node.add_post_set_parameters_callback(self._apply)
 
@@ -142,19 +147,13 @@ class Params:
                 desc.floating_point_range = [rng]
             else:
                 desc.integer_range = [rng]
-        # Private attribute: rclpy has no public way to read a node's override before the
-        # parameter is declared (get_parameter needs a declared one), and declaring first
-        # would refuse a mistyped override with rclpy's multi-line error instead of ours.
-        overrides = self.node._parameter_overrides    # checked and typed before declare
-        value = self.checked(name, overrides[name].value if name in overrides else default)
-        if name in overrides and overrides[name].type_ != _PARAM_TYPES_PY[kind]:
-            if value == []:
-                del overrides[name]     # an untyped empty array ('[]'): the typed default
-            else:
-                overrides[name] = Parameter(name, _PARAM_TYPES_PY[kind], value)
+        given = self._override(name)
+        value = self.checked(name, default if given is None else given.value)
         typed = value if value != [] else _PARAM_TYPES_PY[kind]    # an empty array's type
-        try:
-            self.node.declare_parameter(name, typed, desc)
+        if given is not None and given.type_ == _PARAM_TYPES_PY[kind]:
+            typed = given.value         # of the declared type already (e.g. [''] as given)
+        try:    # the override is checked and typed already: declared as such
+            self.node.declare_parameter(name, typed, desc, ignore_override=True)
         except (InvalidParameterTypeException, InvalidParameterValueException) as exc:
             raise InputError(str(exc).split(':')[0], where=f'parameter {name!r}') from None
         return value
@@ -168,6 +167,25 @@ class Params:
         """
         if _run_argv is not None:
             check_known_parameters(self.node, _run_argv, also)
+
+    def _override(self, name):
+        """Return the user's override of ``name`` as a Parameter, or None.
+
+        Overrides: the command line, a params file, the node's ``parameter_overrides``. rclpy
+        has no public getter of them (rclcpp's NodeOptions has ``parameter_overrides()``), and
+        declaring with the typed descriptor first would refuse a mistyped override with rclpy's
+        multi-line error instead of ours. So, with public calls only: declared once with
+        dynamic typing (any type, no check of ours runs), read, and undeclared again; the
+        parameter is then declared typed with the checked value (``ignore_override``).
+        """
+        self._probing = True
+        try:
+            param = self.node.declare_parameter(name, None,
+                                                ParameterDescriptor(dynamic_typing=True))
+            self.node.undeclare_parameter(name)
+        finally:
+            self._probing = False
+        return None if param.type_ == Parameter.Type.NOT_SET else param
 
     def checked(self, name, value):
         """Return ``value`` coerced to the kind of ``name``; raise InputError when refused."""
@@ -189,7 +207,7 @@ class Params:
     def _validate(self, parameters):
         """Pre-set callback: refuse a bad value with the reason (rclpy checks read_only)."""
         for param in parameters:
-            if param.name not in self.specs:
+            if param.name not in self.specs or self._probing:
                 continue
             try:
                 self.checked(param.name, param.value)
@@ -199,7 +217,7 @@ class Params:
 
     def _apply(self, parameters):
         """Post-set callback: hand accepted live values to ``on_change``."""
-        if self.on_change is None:
+        if self.on_change is None or self._probing:
             return
         for param in parameters:
             if param.name in self.specs:
