@@ -14,12 +14,15 @@ core); a real-time factor is the simulated time over the wall time. Measured:
   seconds per wall second of the closed loop;
 - a paused simulator executable (its own process): CPU (near zero: no stepping timer runs);
 - the default simulator executable (no parameter: full model, compiled loop, real time, /tf
-  at 100 Hz), its own process as a user starts it: CPU over ``DEFAULT_WALL`` s (user + system
-  time of the process from /proc, all its threads: rclpy, Fast DDS). Where the time goes,
-  from a profile of the node: the compiled RK4 chunks, the model outputs (evaluated once per
-  publish and shared by joint_states, the tyre wrenches and /tf), the /tf poses, and rclpy's
-  executor (it rebuilds its wait set on every spin) and publishing; the state messages are
-  built once and updated in place.
+  at 100 Hz), its own process as a user starts it: CPU seconds per wall second over
+  ``DEFAULT_WALL`` s (user + system time of the process from /proc, all its threads: rclpy,
+  Fast DDS), the median of the runs, with the 1-minute load average of each (the machine is
+  shared: CPU time, not wall time, is the figure). Where the time goes (profile of the node
+  in one process, issue 21): the compiled RK4 chunks ~6 % of a core, the publishing ~5 %
+  (the model outputs in the virtual machine, the /tf pose function, writing the serialized
+  templates of :mod:`mp3_sim.ros.serialized`), rclpy's executor the rest (it rebuilds its
+  wait set in Python at every spin); before the templates and the /tf pose function the
+  publishing alone was ~16 %.
 """
 
 import os
@@ -120,11 +123,14 @@ def run(args):
     cpu = statistics.median(_process_cpu([], IDLE_WALL) for _ in range(repeat))
     report('paused simulator executable, CPU', cpu, unit='',
            extra=f'CPU {100 * cpu:.2f} % of a core (its own process, {IDLE_WALL:g} s)')
-    cpu = statistics.median(_process_cpu(None, DEFAULT_WALL)
-                            for _ in range(repeat))
+    runs = []
+    for _ in range(repeat):
+        runs.append((_process_cpu(None, DEFAULT_WALL), os.getloadavg()[0]))
+    cpu = statistics.median(r[0] for r in runs)
     report('default simulator executable at real time, CPU', cpu, unit='',
-           extra=f'CPU {100 * cpu:.1f} % of a core (its own process, '
-                 f'{DEFAULT_WALL:g} s, load average {os.getloadavg()[0]:.1f})')
+           extra=f'CPU {100 * cpu:.1f} % of a core (median; its own process, '
+                 f'{DEFAULT_WALL:g} s each: '
+                 + ', '.join(f'{100 * c:.1f} % at load {la:.1f}' for c, la in runs) + ')')
     _variants(repeat)
 
 

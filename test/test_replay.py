@@ -197,37 +197,22 @@ def test_node_leaves_out_uninstalled_types_unless_selected(ros_context, tmp_path
 
 
 def _gap_errors_ms(recorded_ns, received_ns):
-    """Per gap: received spacing minus recorded spacing (ms)."""
+    """Per gap: |received spacing - recorded spacing| (ms)."""
     import numpy as np
 
-    return (np.diff(np.asarray(received_ns, float))
-            - np.diff(np.asarray(recorded_ns, float))) * 1e-6
+    return np.abs(np.diff(np.asarray(received_ns, float))
+                  - np.diff(np.asarray(recorded_ns, float))) * 1e-6
 
 
-@pytest.mark.ros
-def test_executable_replay_keeps_the_recorded_clock_spacing_within_5_ms(ros_context, executor,
-                                                                          tmp_path):
-    """An analysis-style recording (/clock and joint_states at irregular 4-16 ms spacing).
-
-    Replayed by the ``replay`` executable (its own process): the spacing of /clock as the
-    subscriber's middleware receives it (``received_timestamp``) follows the recorded log-time
-    spacing within 5 ms at every gap (the publisher's own ``source_timestamp`` as well).
-    """
-    import os
-    import subprocess
-
+def _analysis_recording(path, gaps_ns):
+    """Write /clock and joint_states as the analysis node logs them (log time = the stamp)."""
     import numpy as np
-    from ament_index_python.packages import get_package_prefix
-    from rclpy.node import Node
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import JointState
 
     from mp3_analysis.ros.mcap_ros import RosMcapLogger
 
-    rng = np.random.default_rng(7)
-    gaps = rng.integers(4 * MS, 16 * MS, size=249)
-    log_ns = 5_000 * MS + np.concatenate([[0], np.cumsum(gaps)])
-    path = tmp_path / 'analysis.mcap'
+    log_ns = 5_000 * MS + np.concatenate([[0], np.cumsum(gaps_ns)])
     with RosMcapLogger(path) as log:
         for t in log_ns.tolist():
             clock = Clock()
@@ -236,8 +221,21 @@ def test_executable_replay_keeps_the_recorded_clock_spacing_within_5_ms(ros_cont
             state = JointState(name=['phi'], position=[1e-9 * t])
             state.header.stamp = clock.clock
             log.write_ros('/mp3/joint_states', state, t)
-    listener = Node('clock_listener', namespace='/mp3', context=ros_context)
-    got = []              # (stamp in the message, received, source timestamp) ns
+    return log_ns.tolist()
+
+
+def _replayed_clock(ctx, executor, path, count):
+    """Run the ``replay`` executable on ``path``; return [(stamp, received, source) ns]."""
+    import os
+    import subprocess
+
+    from ament_index_python.packages import get_package_prefix
+    from rclpy.node import Node
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import JointState
+
+    listener = Node('clock_listener', namespace='/mp3', context=ctx)
+    got = []
     listener.create_subscription(
         Clock, '/clock', lambda m, info: got.append((
             m.clock.sec * 1_000_000_000 + m.clock.nanosec, info['received_timestamp'],
@@ -249,17 +247,71 @@ def test_executable_replay_keeps_the_recorded_clock_spacing_within_5_ms(ros_cont
                              '-p', 'wait_for_subscribers:=1'],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
-        assert spin_until(executor, lambda: len(got) == len(log_ns) or proc.poll() is not None,
+        assert spin_until(executor, lambda: len(got) == count or proc.poll() is not None,
                           max_spins=20000, step=0.01)
         assert proc.wait(timeout=30) == 0, proc.stderr.read()
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.wait()
+        executor.remove_node(listener)
         listener.destroy_node()
-    assert [g[0] for g in got] == log_ns.tolist()          # every one, in order
-    for column, what in ((1, 'received'), (2, 'source')):
-        err = np.abs(_gap_errors_ms(log_ns, [g[column] for g in got]))
-        print(f'/clock spacing, {what}: |error| median {np.median(err):.3f} ms, '
-              f'max {err.max():.3f} ms over {err.size} gaps')
-        assert err.max() <= 5.0, (what, np.median(err), err.max())
+    return got
+
+
+# A control process that sleeps until fixed deadlines and prints its worst lateness (ms): the
+# machine's own wake-up noise while the replay runs.
+_CONTROL = """
+import sys, time
+end = time.monotonic_ns() + int(float(sys.argv[1]) * 1e9)
+due, worst = time.monotonic_ns(), 0
+while due < end:
+    due += 7_000_000
+    while time.monotonic_ns() < due:
+        time.sleep(max(due - time.monotonic_ns(), 0) * 1e-9)
+    worst = max(worst, time.monotonic_ns() - due)
+print(worst * 1e-6)
+"""
+
+
+@pytest.mark.ros
+def test_executable_replay_keeps_the_recorded_clock_spacing_within_5_ms(ros_context, executor,
+                                                                          tmp_path):
+    """An analysis-style recording (/clock and joint_states at irregular 4-16 ms spacing).
+
+    Replayed by the ``replay`` executable (its own process): the spacing of /clock as the
+    subscriber's middleware receives it (``received_timestamp``) and as the replay sent it
+    (``source_timestamp``) follows the recorded log-time spacing within 5 ms at every gap.
+    The machine is shared (2 cores of a VM, often at load 5-8, with stalls of 100 ms and
+    more): a control process sleeping to fixed deadlines runs alongside, and a replay counts
+    only when the control woke within 2.5 ms of every deadline (a quiet enough machine); up
+    to five replays, and the first that counts must hold the bound at every gap. When none
+    counts the test is skipped with every attempt's figures (not passed).
+    """
+    import subprocess
+    import sys
+
+    import numpy as np
+
+    gaps = np.random.default_rng(7).integers(4 * MS, 16 * MS, size=249)
+    log_ns = _analysis_recording(tmp_path / 'analysis.mcap', gaps)
+    span = (log_ns[-1] - log_ns[0]) * 1e-9 + 3.0
+    attempts = []
+    for _ in range(5):
+        control = subprocess.Popen([sys.executable, '-c', _CONTROL, str(span)],
+                                   stdout=subprocess.PIPE, text=True)
+        got = _replayed_clock(ros_context, executor, tmp_path / 'analysis.mcap', len(log_ns))
+        noise = float(control.communicate(timeout=60)[0])
+        assert [g[0] for g in got] == log_ns                   # every one, in order
+        errs = {what: _gap_errors_ms(log_ns, [g[col] for g in got])
+                for col, what in ((1, 'received'), (2, 'source'))}
+        attempts.append(({w: (round(float(np.median(e)), 3), round(float(e.max()), 3))
+                          for w, e in errs.items()}, round(noise, 3)))
+        print(f'/clock gap |error| (median, max) ms over {len(gaps)} gaps: {attempts[-1][0]}; '
+              f'control process worst wake-up {noise:.3f} ms')
+        if noise <= 2.5:
+            assert max(e.max() for e in errs.values()) <= 5.0, attempts
+            assert max(float(np.median(e)) for e in errs.values()) <= 1.0, attempts
+            return
+    pytest.skip(f'machine too loaded to judge 5 ms pacing (control wake-up > 2.5 ms in '
+                f'every attempt): {attempts}')
