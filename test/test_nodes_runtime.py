@@ -406,7 +406,7 @@ def test_driver_takes_the_floating_base_from_odom_of_the_same_stamp(ros_context)
     bare.header.stamp = stamp
     drv.on_joints(bare)
     assert drv.commands == 0                  # waits for the odometry of that stamp
-    odom = sim._odometry(stamp)
+    odom = sim.streams.odometry(stamp.sec, stamp.nanosec)      # as odom carries it
     assert isinstance(odom, Odometry)
     drv.on_odom(odom)
     assert drv.commands == 1

@@ -13,12 +13,13 @@ indices they are read at) are computed once here rather than by name at every pu
 
 import math
 
+from geometry_msgs.msg import WrenchStamped
 import numpy as np
 from nav_msgs.msg import Odometry
+from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
-from geometry_msgs.msg import WrenchStamped
 
 from mp3_sim.ros.serialized import SerializedTemplate
 
@@ -80,6 +81,20 @@ class StateStreams:
             self._tyres[w] = [f'{w}.{k}' for k in WRENCH_KEYS]
         self._t = t
 
+    def _odom_values(self):
+        """Odometry of the rear contact: x, y, quaternion (yaw, roll), u, v, roll and yaw rate."""
+        pose, x, _z = self.core.parts()
+        phi, u, v, phi_dot, r = (float(x[i]) for i in self._ix)
+        return (float(pose[0]), float(pose[1]), *_quaternion(phi, float(pose[2])), u, v,
+                phi_dot, r)
+
+    def odometry(self, sec, nanosec):
+        """Return the nav_msgs/Odometry that ``odom`` would carry now (the bytes, decoded)."""
+        if self._t is None:
+            self._templates(self.core.joints(self.core.outputs(), floating_base=False)[0])
+        return deserialize_message(self._t['odom'].serialize(self._odom_values(), sec, nanosec),
+                                   Odometry)
+
     def publish(self, sec, nanosec, stamp):
         """Publish every stream at the current state, stamped ``sec``, ``nanosec``.
 
@@ -99,11 +114,7 @@ class StateStreams:
         pubs['joint_states'].publish(t['joint_states'].serialize(np.r_[q, qd], sec, nanosec))
         self.visual.publish(core.state, stamp, out['q_full'])
         pubs['model_state'].publish(t['model_state'].serialize(core.state))
-        pose, x, _z = core.parts()
-        phi, u, v, phi_dot, r = (float(x[i]) for i in self._ix)
-        pubs['odom'].publish(t['odom'].serialize(
-            (float(pose[0]), float(pose[1]), *_quaternion(phi, float(pose[2])), u, v,
-             phi_dot, r), sec, nanosec))
+        pubs['odom'].publish(t['odom'].serialize(self._odom_values(), sec, nanosec))
         for w, keys in self._tyres.items():
             vals = [float(out.get(k, 0.0)) for k in keys]
             if all(math.isfinite(v) for v in vals):
