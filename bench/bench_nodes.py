@@ -18,11 +18,11 @@ core); a real-time factor is the simulated time over the wall time. Measured:
   ``DEFAULT_WALL`` s (user + system time of the process from /proc, all its threads: rclpy,
   Fast DDS), the median of the runs, with the 1-minute load average of each (the machine is
   shared: CPU time, not wall time, is the figure). Where the time goes (profile of the node
-  in one process, issue 21): the compiled RK4 chunks ~6 % of a core, the publishing ~5 %
-  (the model outputs in the virtual machine, the /tf pose function, writing the serialized
-  templates of :mod:`mp3_sim.ros.serialized`), rclpy's executor the rest (it rebuilds its
-  wait set in Python at every spin); before the templates and the /tf pose function the
-  publishing alone was ~16 %.
+  in one process, issue 21): the compiled RK4 chunks ~4.5 % of a core, the publishing
+  ~3.5 % (the pruned model outputs in the virtual machine, the /tf pose function, writing
+  the serialized templates of :mod:`mp3_sim.ros.serialized`), rclpy's executor the rest
+  (~4 % for a bare 100 Hz timer: it rebuilds its wait set in Python at every spin); before
+  the templates, the /tf pose function and the pruned outputs the publishing alone was ~16 %.
 """
 
 import os

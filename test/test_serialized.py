@@ -78,3 +78,25 @@ def test_tf_pose_function_equals_body_transforms(variant):
         worst = max(worst, float(np.max(np.abs(got - want))))
     assert abs(core.value('phi')) > 1e-3 and abs(core.parts()[0][2]) > 1e-3   # not trivial
     assert worst < 1e-12, worst
+
+
+@pytest.mark.parametrize('variant', ['simplified', 'full'])
+def test_published_outputs_equal_the_model_outputs_bit_for_bit(variant):
+    from mp3_sim.model import Model
+    from mp3_sim.ros.state_streams import PublishedOutputs
+    from mp3_sim.stepper import straight_stepper
+    from mp3_sim.vehicle_params import load_vehicle
+
+    model = Model(load_vehicle('mp3'), variant, compiled=False)
+    core = straight_stepper(model, 8.0, 0.002, chunk=25)
+    pruned = PublishedOutputs(model, list(model.defn.tyre_labels))
+    assert pruned._fn is not None and len(pruned.keys) == 2 + 6 * len(model.defn.tyre_labels)
+    for k in range(6):
+        core.set_input(0, 12.0 * math.sin(0.9 * k))
+        core.set_input(1, 50.0 * k)
+        core.advance()
+        want, got = core.outputs(), pruned(core)
+        assert set(got) == set(pruned.keys)
+        for key, value in got.items():
+            assert np.array_equal(np.asarray(value), np.asarray(want[key])), key
+    assert abs(core.value('phi')) > 1e-4

@@ -151,10 +151,10 @@ class DriverNode(Node):
         self.builder = StateBuilder(model)
         self.max_lean = cfg['max_lean']
         self.driver = VirtualDriver(model)
-        self.driver.set_target(acceleration=cfg['acceleration'])
-        self.set_target(cfg['speed'], _radius(cfg['radius'], False))
         self.state = None           # (pose, x, stamp ns) of the latest joint_states
         self.anchor = None          # pose the path is anchored at
+        self.driver.set_target(acceleration=cfg['acceleration'])
+        self.set_target(cfg['speed'], _radius(cfg['radius'], False))
         self.sim_state = None       # the simulator's run state (sim_status), None: unknown
         self.resets = None
         self.commands = 0
@@ -220,7 +220,7 @@ class DriverNode(Node):
                 f'{self.max_lean:.3g} rad) = {math.tan(self.max_lean):.3g}: clamped to '
                 f'{limit:.3g} m/s')
             speed = limit
-        if radius != self.driver.radius and getattr(self, 'state', None) is not None:
+        if radius != self.driver.radius and self.state is not None:
             self.anchor = self.state[0]
         self.driver.set_target(speed=speed, radius=radius)
 

@@ -13,6 +13,7 @@ indices they are read at) are computed once here rather than by name at every pu
 
 import math
 
+import casadi as ca
 from geometry_msgs.msg import WrenchStamped
 import numpy as np
 from nav_msgs.msg import Odometry
@@ -21,6 +22,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 
+from mp3_sim.buffered import BufferedFunction
 from mp3_sim.ros.serialized import SerializedTemplate
 
 WRENCH_KEYS = ('fx', 'fy', 'fz', 'mx', 'my', 'mz')
@@ -32,6 +34,52 @@ def _quaternion(roll, yaw):
     cr, sr = math.cos(roll / 2), math.sin(roll / 2)
     cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
     return sr * cy, sr * sy, cr * sy, cr * cy
+
+
+class PublishedOutputs:
+    """The model outputs the streams need, by one pruned function.
+
+    ``q_full``, ``qd_full`` and the tyre forces and moments. The model's ``outputs``
+    (:meth:`mp3_sim.model.Model.outputs`) also builds the mass matrix, the energies, strokes
+    and slips: three quarters of its ~27k virtual-machine instructions for the full
+    three-wheeler (6.8k are left), unused at 100 Hz. The same expressions, the unused ones
+    left out, at the same arguments (``diss`` 1 as :meth:`mp3_sim.stepper.Stepper.outputs`)
+    give the same numbers bit for bit (``test/test_serialized.py``). With the outputs
+    compiled (``compiled_model``) the model's own function is used.
+    """
+
+    def __init__(self, model, wheels):
+        """Build the pruned function of ``model`` (an SX virtual-machine outputs function)."""
+        self.model = model
+        d = model.definition
+        full = model.functions()['outputs']
+        self.keys = ['q_full', 'qd_full'] + [f'{w}.{k}' for w in wheels for k in WRENCH_KEYS
+                                             if f'{w}.{k}' in d.output_names]
+        starts = dict(zip(d.output_names, np.cumsum([0, *d.output_sizes[:-1]]).tolist()))
+        sizes = dict(zip(d.output_names, d.output_sizes))
+        self._slices = {}
+        rows, at = [], 0
+        for key in self.keys:
+            self._slices[key] = slice(at, at + sizes[key])
+            rows += range(starts[key], starts[key] + sizes[key])
+            at += sizes[key]
+        self._fn = None
+        if full.is_a('SXFunction'):
+            args = full.sx_in()
+            stacked = full.call(args)[0]
+            self._fn = BufferedFunction(ca.Function('published_outputs', args,
+                                                    [stacked[rows]]))
+
+    def __call__(self, core):
+        """Return ``{key: value}`` at the stepper ``core``'s state and inputs."""
+        if self._fn is None:
+            return core.outputs()
+        _pose, x, z = core.parts()
+        model = self.model
+        vals = self._fn.evaluate(x, z if model.nz else np.zeros(0), model.full_input(core.u),
+                                 model.p, 1.0)[0].ravel()
+        return {key: (vals[sl] if sl.stop - sl.start > 1 else vals[sl.start])
+                for key, sl in self._slices.items()}
 
 
 class StateStreams:
@@ -47,6 +95,7 @@ class StateStreams:
         """Keep the publishers; the templates are built at the first :meth:`publish`."""
         self.core, self.pubs, self.visual = core, pubs, visual
         self._ix = [core.model.index(n) for n in ODOM_STATES]
+        self.outputs = PublishedOutputs(core.model, list(pubs['tyres']))
         self._t = None                    # stream -> SerializedTemplate
 
     def _templates(self, names):
@@ -103,7 +152,7 @@ class StateStreams:
         core = self.core
         if not np.all(np.isfinite(core.state)):
             return
-        out = core.outputs()
+        out = self.outputs(core)
         names, q, qd = core.joints(out, floating_base=False)
         if self._t is None:
             self._templates(names)
