@@ -220,7 +220,11 @@ class SimulatorNode(Node):
 
     def _create_interfaces(self):
         """Create the subscriptions, publishers and services of the module docstring."""
-        lost = SubscriptionEventCallbacks(message_lost=self._on_lost)
+        # The loss count only: rclpy's default incompatible-QoS/type warnings would add two
+        # waitables per subscription to every spin's wait set; the publishing side warns with
+        # its own defaults (see node_common.NO_PUBLISHER_EVENTS).
+        lost = SubscriptionEventCallbacks(message_lost=self._on_lost,
+                                          use_default_callbacks=False)
         topics = [(Float64, 'steering_torque', self.on_torque),
                   (Float64, 'drive_force', self.on_force),
                   (WrenchStamped, 'input_stamped', self.on_stamped)]
