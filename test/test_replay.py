@@ -284,7 +284,8 @@ def test_executable_replay_keeps_the_recorded_clock_spacing_within_5_ms(ros_cont
     (``source_timestamp``) follows the recorded log-time spacing within 5 ms at every gap.
     The machine is shared (2 cores of a VM, often at load 5-8, with stalls of 100 ms and
     more): a control process sleeping to fixed deadlines runs alongside, and a replay counts
-    only when the control woke within 2.5 ms of every deadline (a quiet enough machine); up
+    only when the control woke within 4 ms of every deadline (a quiet enough machine: a
+    gap error is the difference of two wake-up delays, 1 ms is left for the replay); up
     to five replays, and the first that counts must hold the bound at every gap. When none
     counts the test is skipped with every attempt's figures (not passed).
     """
@@ -309,9 +310,9 @@ def test_executable_replay_keeps_the_recorded_clock_spacing_within_5_ms(ros_cont
                           for w, e in errs.items()}, round(noise, 3)))
         print(f'/clock gap |error| (median, max) ms over {len(gaps)} gaps: {attempts[-1][0]}; '
               f'control process worst wake-up {noise:.3f} ms')
-        if noise <= 2.5:
+        if noise <= 4.0:
             assert max(e.max() for e in errs.values()) <= 5.0, attempts
             assert max(float(np.median(e)) for e in errs.values()) <= 1.0, attempts
             return
-    pytest.skip(f'machine too loaded to judge 5 ms pacing (control wake-up > 2.5 ms in '
+    pytest.skip(f'machine too loaded to judge 5 ms pacing (control wake-up > 4 ms in '
                 f'every attempt): {attempts}')
