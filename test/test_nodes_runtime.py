@@ -112,7 +112,7 @@ def test_lockstep_wait_is_reported_and_times_out_into_pause(ros_context, executo
     while not sim.paused and time.monotonic() < end:
         executor.spin_once(timeout_sec=0.1)
     assert sim.paused and sim.core.steps == 0          # it paused instead of hanging
-    assert sim._timer is None and sim._watchdog is None  # idle: no timer left
+    assert sim.run_timers == () and len(list(sim.timers)) == 1  # idle: only diagnostics
     _close(executor, sim)
 
 
@@ -151,7 +151,7 @@ def test_pause_mid_circle_at_real_time_freezes_the_driver_and_resumes_on_the_cir
     _spin_wall(executor, 2.0)
     assert (sim.core.t, drv.commands, drv.driver._int_roll, drv.driver._int_speed,
             drv.driver._int_yaw) == frozen           # nothing integrated, nothing sent
-    assert sim._timer is None                        # idle while paused
+    assert sim.run_timers == () and len(list(sim.timers)) == 1  # idle while paused
     _pause_service(sim, executor, False)
     track = []
     t_resume = sim.core.t
@@ -238,26 +238,26 @@ def test_stale_input_decays_to_zero_and_is_reported(ros_context):
     sim = _sim(ros_context, model='simplified', compiled=False, real_time_factor=0.0,
                start_paused=True, input_timeout=0.2)
     sim.core.set_input(0, 5.0)
-    sim._paused = False               # step by hand, without the timer
+    sim.run.resume()                  # step by hand, without the timer
     for _ in range(10):
         sim.tick()
-    assert sim.core.u[0] == 5.0 and not sim.stale     # fresh for 0.1 s
+    assert sim.core.u[0] == 5.0 and not sim.run.stale     # fresh for 0.1 s
     for _ in range(60):
         sim.tick()
-    assert sim.stale == ['steering_torque'] and abs(sim.core.u[0]) < 5.0 * math.exp(-3)
+    assert sim.run.stale == ['steering_torque'] and abs(sim.core.u[0]) < 5.0 * math.exp(-3)
     level, message, values = sim.status()
     assert level == 1 and 'stale input (steering_torque)' in message
     assert values['stale_inputs'] == 'steering_torque'
     sim.core.set_input(0, 1.0)
     sim.tick()
-    assert sim.core.u[0] == 1.0 and not sim.stale
+    assert sim.core.u[0] == 1.0 and not sim.run.stale
     sim.close()
     sim.destroy_node()
 
 
 def test_falling_behind_real_time_is_a_warning(ros_context):
     sim = _sim(ros_context, model='simplified', start_paused=True)
-    sim._paused = False
+    sim.run.resume()                  # running (as far as the status says), no timer
     sim.achieved_rtf = 0.48
     level, message, values = sim.status()
     assert level == 1 and 'achieved real-time factor 0.48 of 1' in message
@@ -322,18 +322,26 @@ def test_rider_input_file_source_starts_when_the_simulator_subscribes(ros_contex
     listener.destroy_node()
 
 
-def test_an_input_burst_is_queued_not_lost(ros_context, executor):
+def _burst_rig(ctx, executor):
+    """Return (paused simulator, node, its steering_torque publisher), matched."""
     from rclpy.node import Node
     from std_msgs.msg import Float64
 
     from mp3_sim.ros.node_common import INPUT_QOS
 
-    sim = _sim(ros_context, model='simplified', compiled=False, start_paused=True)
-    helper = Node('burst', namespace='/mp3', context=ros_context)
+    sim = _sim(ctx, model='simplified', compiled=False, start_paused=True)
+    helper = Node('burst', namespace='/mp3', context=ctx)
     pub = helper.create_publisher(Float64, 'steering_torque', INPUT_QOS)
     for n in (sim, helper):
         executor.add_node(n)
     assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    return sim, helper, pub
+
+
+def test_an_input_burst_is_queued_not_lost(ros_context, executor):
+    from std_msgs.msg import Float64
+
+    sim, helper, pub = _burst_rig(ros_context, executor)
     burst = 900                   # a 10 kHz source during one 100 Hz publish period is 100
     for i in range(burst):
         pub.publish(Float64(data=0.001 * (i + 1)))
@@ -343,6 +351,7 @@ def test_an_input_burst_is_queued_not_lost(ros_context, executor):
     values = sim.status()[2]
     assert values['inputs_received'] == str(burst) and values['lost_inputs'] == '0'
     _close(executor, sim)
+    helper.destroy_node()
     helper.destroy_node()
 
 
@@ -397,7 +406,7 @@ def test_driver_takes_the_floating_base_from_odom_of_the_same_stamp(ros_context)
     bare.header.stamp = stamp
     drv.on_joints(bare)
     assert drv.commands == 0                  # waits for the odometry of that stamp
-    odom = sim._odometry(stamp)
+    odom = sim.streams.odometry(stamp.sec, stamp.nanosec)      # as odom carries it
     assert isinstance(odom, Odometry)
     drv.on_odom(odom)
     assert drv.commands == 1
@@ -428,17 +437,9 @@ def test_stamped_input_outside_lockstep_is_ignored(ros_context):
 
 def test_a_burst_that_overflows_the_queue_counts_what_it_lost(ros_context, executor):
     """Lost inputs are the gaps in the publisher's sequence numbers: taken + lost = sent."""
-    from rclpy.node import Node
     from std_msgs.msg import Float64
 
-    from mp3_sim.ros.node_common import INPUT_QOS
-
-    sim = _sim(ros_context, model='simplified', compiled=False, start_paused=True)
-    helper = Node('burst', namespace='/mp3', context=ros_context)
-    pub = helper.create_publisher(Float64, 'steering_torque', INPUT_QOS)
-    for n in (sim, helper):
-        executor.add_node(n)
-    assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    sim, helper, pub = _burst_rig(ros_context, executor)
     sent = 0
     for chunk in (800, 1200, 700):    # the 1000-deep queue overflows on the second chunk
         for _ in range(chunk):
