@@ -18,10 +18,12 @@ at mid-step gives 2e-4 (sport_2004 at 46.5 m/s, measured; 2.4e-5 at a quarter of
 
 import math
 
+import numpy as np
 import pytest
 
 from mp3_analysis.nonlinear import timedomain as td
 from mp3_analysis.nonlinear.cycles import cycle_branch
+from mp3_analysis.nonlinear.throttle import throttle_point
 from mp3_analysis.nonlinear.vehicle import hopf_point
 from mp3_sim.model import Model
 from mp3_sim.trim import straight, sweep
@@ -47,6 +49,17 @@ def mp3_wobble():
 @pytest.fixture(scope='module')
 def sport_weave():
     return _branch('sport_2004', 44.4601, 3.91, 46.5)
+
+
+@pytest.fixture(scope='module')
+def sport_throttle(sport_weave):
+    """The sport_2004 weave at a constant drive force (speed free), up to about 430 N."""
+    model, hp, _branch, _point = sport_weave
+    tp = throttle_point(hp)
+    branch = cycle_branch(tp, (hp.speed - 10, hp.speed + 10), n_points=16, n_elements=20,
+                          ds_max=1.5)
+    picked = min((p for p in branch.points if p.stable), key=lambda p: abs(p.a - 400.0))
+    return model, tp, branch, picked
 
 
 def test_mp3_wobble_cycle_is_unstable_below_the_crossing(mp3_wobble):
@@ -86,20 +99,50 @@ def test_sport_weave_cycle_is_stable_and_returns(sport_weave):
     assert td.return_check(model, branch, point, compiled=True) < RETURN_TOL
 
 
-@pytest.mark.xfail(strict=True, reason='open (issue 20): in the simulator, whose speed is '
-                   'free, starts at 0.5 and 1.5 times the sport_2004 weave cycle at 46.5 m/s '
-                   'do not settle on it (constant drive force: the amplitude grows past it and '
-                   'the run diverges at 15 s, the speed falling 5 m/s; a cruise control does '
-                   'not change it), although its multipliers with the speed held are all '
-                   'inside the unit circle (largest 0.953)')
-def test_sport_weave_cycle_attracts_nearby_starts(sport_weave):
-    model, _hp, branch, point = sport_weave
+def test_sport_weave_throttle_cycle_is_stable_and_returns(sport_throttle):
+    model, tp, branch, point = sport_throttle
+    assert tp.hopf.verdict == 'supercritical'            # constant drive force, speed free
+    assert point.stable and abs(point.a - 400.0) < 5.0
+    # a constant force needs no interpolated input: measured 1.3e-6
+    assert td.return_check(model, branch, point, compiled=True) < 1e-5
+
+
+def test_sport_weave_throttle_cycle_attracts_nearby_starts(sport_throttle):
+    # the system the simulator integrates: the throttle cycle attracts starts at 0.8 and 1.2
+    # times it (speed included) as its Floquet multipliers say: the deviation shrinks by
+    # |mu|^k over k periods (mu = 0.981 e^(+-0.024 i) here, the speed's slow spiral)
+    model, _tp, branch, point = sport_throttle
     cycle = math.degrees(branch.amplitude(point, 'delta'))
-    steady = straight(model, point.a)
-    drive = td.mean_drive_force(branch, point)
-    for factor in (0.5, 1.5):
+    steady = td.steady_state(model, branch, point)
+    periods = 200
+    left = abs(point.multipliers[0]) ** periods                # 0.024
+    for factor in (0.8, 1.2):
         run = td.amplitude_after(model, td.kicked_state(branch, point, steady, factor),
-                                 point.a, point.period, 60, drive, compiled=True)
+                                 steady.speed, point.period, periods, point.a, compiled=True)
         assert run.status == 'completed'
-        assert abs(run.start_steer_amp_deg - cycle) > 0.3 * cycle          # started away
-        assert run.steer_amp_deg == pytest.approx(cycle, rel=0.05)         # ended on it
+        assert abs(run.start_steer_amp_deg / cycle - 1) > 0.15              # started away
+        # measured 0.5 % and 6 mm/s against 0.47 % and 5 mm/s from |mu|^200: 2x allowed
+        assert abs(run.steer_amp_deg / cycle - 1) < 2 * 0.2 * left
+        assert abs(run.speed_mps - branch.speed(point)) < 2 * 0.2 * left * abs(
+            steady.speed - branch.speed(point))
+
+
+def test_held_weave_cycle_is_not_a_cycle_at_a_constant_drive_force(sport_weave,
+                                                                    sport_throttle):
+    # why the held-speed cycle does not attract in the simulator: at its own mean drive force
+    # the throttle system's cycle runs 1.5 m/s slower with 1.8x the steer (the weave's tyre
+    # drag eats the force), so a start on the held cycle at that constant force leaves it
+    model, _hp, held, point = sport_weave
+    _m, _tp, throttle, _p = sport_throttle
+    force = td.mean_drive_force(held, point)                           # 426 N at 46.5 m/s
+    pts = [p for p in throttle.points if p.stable]
+    forces = [p.a for p in pts]
+    assert min(forces) < force < max(forces)
+    speed = np.interp(force, forces, [throttle.speed(p) for p in pts])
+    steer = np.interp(force, forces, [throttle.amplitude(p, 'delta') for p in pts])
+    assert speed < point.a - 1.0 and steer > 1.5 * held.amplitude(point, 'delta')
+    run = td.amplitude_after(model, td.orbit_state(held, point), point.a, point.period, 24,
+                             force, compiled=True)
+    cycle = math.degrees(held.amplitude(point, 'delta'))
+    # measured: 3.0 -> 6.2 deg of steer and 46.51 -> 46.15 m/s in 6 s
+    assert run.steer_amp_deg > 1.5 * cycle and run.speed_drift_mps < -0.2

@@ -5,7 +5,9 @@
 Per crossing: the first Lyapunov coefficient, the verdict (supercritical: a small stable
 cycle grows as the square root of the speed excess; subcritical: an unstable cycle exists on
 the linearly stable side, so a large enough disturbance starts an oscillation there), the
-crossing speed d(Re lambda)/dv and the amplitude law of the cycle near the crossing.
+crossing speed d(Re lambda)/dv and the amplitude law of the cycle near the crossing, with the
+speed held; in straight running also at a constant drive force, speed free (the throttle
+system: its l1 can differ in sign, docs/numerics.md).
 """
 
 import math
@@ -19,6 +21,7 @@ from mp3_analysis.cli.common import (
     progress_printer,
     write_rows,
 )
+from mp3_analysis.nonlinear.throttle import THROTTLE_FIELDS, throttle_row
 from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
 from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.errors import InputError
@@ -59,11 +62,13 @@ def run(args) -> int:
     for cross, hp in found:
         row = dict(hopf_row(cross, hp), vehicle=model.vehicle.name, model=model.variant,
                    radius_m='inf' if math.isinf(radius) else radius)
+        if math.isinf(radius):              # and at a constant drive force, speed free
+            row.update(throttle_row(hp))
         if all(math.isfinite(v) for v in row.values() if isinstance(v, float)):
             rows.append(row)
         else:
             bad += 1
             print(f"hopf: {row['mode']} at {row['sweep_speed_mps']:.4f} m/s: non-finite "
                   'result, row not written', file=sys.stderr)
-    write_rows(rows, FIELDS, args.format)
+    write_rows(rows, FIELDS + THROTTLE_FIELDS if math.isinf(radius) else FIELDS, args.format)
     return 1 if bad else 0

@@ -41,6 +41,7 @@ class Fold(NamedTuple):
 
     a: float                    #: parameter at the fold (parabola vertex)
     index: int                  #: branch point nearest the fold
+    v: np.ndarray               #: unknowns at the vertex (the same parabola, for any output)
 
 
 def floquet(monodromy):
@@ -155,12 +156,19 @@ def _turns(points):
 
 
 def _vertex(points, k, metric):
-    """Parameter at the vertex of the parabola a(s) through points k - 1, k, k + 1."""
+    """(a, v) at the vertex of the parabola a(s) through points k - 1, k, k + 1.
+
+    v: the unknowns interpolated on the same parabola in s (for outputs at the fold).
+    """
     trio = points[k - 1:k + 2]
     s = np.array([0.0, np.linalg.norm((trio[1].v - trio[0].v) * metric), 0.0])
     s[2] = s[1] + np.linalg.norm((trio[2].v - trio[1].v) * metric)
     coef = np.polyfit(s - s[1], [p.a for p in trio], 2)
-    return float(np.polyval(coef, -coef[1] / (2 * coef[0])))
+    top = -coef[1] / (2 * coef[0])
+    weights = [np.prod([(top - (s[j] - s[1])) / (s[i] - s[j]) for j in range(3) if j != i])
+               for i in range(3)]
+    v = sum(w * p.v for w, p in zip(weights, trio))
+    return float(np.polyval(coef, top)), v
 
 
 def folds(points: list[OrbitPoint], metric: np.ndarray,
@@ -182,7 +190,8 @@ def folds(points: list[OrbitPoint], metric: np.ndarray,
             if not turns:
                 break
             local, j = fine, turns[0]
-        out.append(Fold(_vertex(local, j, metric), k))
+        a, v = _vertex(local, j, metric)
+        out.append(Fold(a, k, v))
     return out
 
 

@@ -1,6 +1,6 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""The bifurcation diagram of cycle branches: amplitude against speed.
+"""The bifurcation diagram of cycle branches: amplitude against speed (mean, at a throttle).
 
 Steer and roll amplitude of each cycle (solid: stable, dashed: unstable), folds marked, the
 l1 law near the Hopf point (dotted), and the steady state at amplitude 0 (solid where all its
@@ -46,13 +46,15 @@ def bifurcation_figure(branches, steady, title):
             ax.plot(speeds[i:j], np.zeros(j - i), '-' if stable[i] else '--', color='k',
                     lw=1.5)
         for b in branches:
-            v = np.array([p.a for p in b.points])
+            v = np.array([b.speed(p) for p in b.points])
             amp = np.degrees([b.amplitude(p, name) for p in b.points])
             ok = np.array([p.stable for p in b.points])
             for i, j in _runs(ok):
                 ax.plot(v[i:j], amp[i:j], '-' if ok[i] else '--', color='tab:red', lw=1.8)
             for f in b.folds:
-                ax.axvline(f.a, color='tab:orange', lw=0.8, ls=':')
+                ax.axvline(b.fold_speed(f), color='tab:orange', lw=0.8, ls=':')
+            if b.hopf.dae.kind != 'cruise':
+                continue            # the law is in drive force: no line against speed
             h = b.hopf.hopf
             k = b.hopf.dae.index(name)
             dv = np.linspace(0, max(abs(v - b.hopf.speed).max(), 1e-6), 50)

@@ -2,11 +2,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """The cycles checked in the time domain with the project's own simulator (mp3_sim.simulate).
 
-The cycles hold the speed by a constraint (:mod:`.vehicle`); the simulator has no such
-constraint, so its drive force is an input: along one period the cycle's own drive force
-(interpolated, periodic), over many periods a constant one (the cycle's mean, or the steady
-state's), under which the speed drifts by what the drag and the tyres' longitudinal slip
-make of the oscillation (reported: ``speed_drift_mps``).
+The simulator's drive force is an input (a function of time), its speed a state. So it
+integrates the throttle system (:mod:`.throttle`: constant drive force) as it is, and the
+throttle branch's cycles are checked with their own constant force. The held-speed cycles
+(:mod:`.vehicle`) are checked along one period with the cycle's own drive force
+(interpolated, periodic), which holds the speed on the orbit; over many periods the simulator
+can only run them at a constant force, under which they are not cycles: the speed drifts by
+what the drag and the tyres' longitudinal slip make of the oscillation
+(``speed_drift_mps``), and a held cycle need not attract there (docs/numerics.md).
 
 * :func:`return_check` -- a start on the orbit returns to it after one period;
 * :func:`amplitude_after` -- the steer amplitude over the last period of a run from a
@@ -19,7 +22,9 @@ from typing import NamedTuple
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from mp3_analysis.nonlinear.throttle import straight_at_force
 from mp3_sim.simulate import simulate
+from mp3_sim.trim import straight
 
 #: Largest RK4 step (s): 2000 steps per second, at least 100 per period.
 MAX_STEP = 5e-4
@@ -38,6 +43,7 @@ class Run(NamedTuple):
     start_steer_amp_deg: float  #: the same over the first period
     speed_drift_mps: float      #: final minus initial forward speed u
     t_end: float                #: time reached (s)
+    speed_mps: float            #: mean forward speed u over the last period run
 
 
 def orbit_state(branch, point, s=0.0) -> np.ndarray:
@@ -63,6 +69,17 @@ def drive_force(branch, point):
     return value
 
 
+def _held_inputs(branch, point, dt):
+    """Inputs (steering torque, drive force) of t along a held cycle: its own drive force."""
+    force = drive_force(branch, point)
+
+    def value(t):
+        # the simulator holds an input over each step: sampling it at the step's middle
+        # makes the hold second order (at the start, the spin rates kept a first-order error)
+        return (0.0, force(t + 0.5 * dt))
+    return value
+
+
 def _run(model, x0, speed, duration, dt, inputs, compiled):
     return simulate(model, duration, speed=speed, x0=x0, inputs=inputs, dt=dt,
                     compiled=compiled)
@@ -76,19 +93,18 @@ def return_check(model, branch, point, compiled=False) -> float:
     largest of these ratios.
     """
     n = steps_per_period(point.period)
-    force = drive_force(branch, point)
     x0 = orbit_state(branch, point)
     dt = point.period / n
-    # the simulator holds an input over each step: sampling it at the step's middle makes
-    # the hold second order (sampled at the start, the spin rates kept a first-order error)
-    res = _run(model, x0, point.a, point.period, dt, lambda t: (0.0, force(t + 0.5 * dt)),
-               compiled)
+    dae = branch.hopf.dae
+    inputs = ((dae.steering_torque, point.a) if dae.kind == 'throttle'
+              else _held_inputs(branch, point, dt))
+    res = _run(model, x0, branch.speed(point), point.period, dt, inputs, compiled)
     lay = res.layout
     x_end = lay.split(res.states[-1])[1]
     samples = branch.col.sample(point.v, 16)
     amp = 0.5 * (samples.max(0) - samples.min(0))
     amp = np.maximum(amp, 1e-3 * amp.max())
-    dev = np.delete(x_end - x0, branch.hopf.dae.iu)
+    dev = dae.reduced_state(x_end - x0)
     return float(np.max(np.abs(dev) / amp))
 
 
@@ -101,14 +117,19 @@ def amplitude_after(model, x0, speed, period, periods, drive, compiled=False) ->
     u = res.column('u')
     return Run(res.status, math.degrees(0.5 * (last.max() - last.min())),
                math.degrees(0.5 * (steer[:n].max() - steer[:n].min())),
-               float(u[-1] - u[0]), float(res.t[-1]))
+               float(u[-1] - u[0]), float(res.t[-1]), float(np.mean(u[-n:])))
 
 
 def mean_drive_force(branch, point) -> float:
-    """Mean drive force (N) over the cycle (Gauss quadrature in time)."""
-    col = branch.col
-    W = col.unpack(point.v)[1]
-    return float(np.dot(np.tile(col.weights, col.N), W[:, :, -1].ravel()) / col.N)
+    """Mean drive force (N) over the cycle (the parameter of a throttle branch)."""
+    return branch.hopf.dae.drive_force(branch.col, point.v)
+
+
+def steady_state(model, branch, point):
+    """The straight-running steady state beside a cycle: at its speed, or its drive force."""
+    if branch.hopf.dae.kind == 'throttle':
+        return straight_at_force(model, point.a, branch.hopf.speed)
+    return straight(model, point.a)
 
 
 def kicked_state(branch, point, trim, factor) -> np.ndarray:

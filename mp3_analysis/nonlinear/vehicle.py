@@ -25,7 +25,7 @@ from typing import NamedTuple
 import casadi as ca
 import numpy as np
 
-from mp3_analysis.nonlinear.collocation import blocks
+from mp3_analysis.nonlinear.collocation import Collocation, blocks
 from mp3_analysis.nonlinear.forms import ReducedForms
 from mp3_analysis.nonlinear.hopf import HopfCharacter, eigenvectors, first_lyapunov
 from mp3_sim.errors import InputError
@@ -44,8 +44,11 @@ TURN_SPEED_STEP = 1e-4
 class VehicleDAE:
     """The Model at a held speed u = a, with the drive force as an algebraic variable.
 
-    ``steering_torque`` (N m) is held constant; straight running uses 0.
+    ``steering_torque`` (N m) is held constant; straight running uses 0. The same system at
+    a constant drive force, speed free, is :class:`.throttle.ThrottleDAE`.
     """
+
+    kind = 'cruise'
 
     def __init__(self, model, steering_torque: float = 0.0):
         """Build ``phi`` from the model's symbolic f and g (exact CasADi derivatives)."""
@@ -98,6 +101,23 @@ class VehicleDAE:
     def full_state(self, y, a) -> np.ndarray:
         """Model state (nx,) from y and the held speed a."""
         return np.insert(np.asarray(y, float), self.iu, a)
+
+    def reduced_state(self, x: np.ndarray) -> np.ndarray:
+        """The DAE's y of a model state (nx,): the state without u."""
+        return np.delete(np.asarray(x, float), self.iu)
+
+    def speed(self, col: Collocation, v: np.ndarray) -> float:
+        """Forward speed (m/s) of the cycle ``v``: the parameter (held)."""
+        return float(col.unpack(v)[3])
+
+    def drive_force(self, col: Collocation, v: np.ndarray) -> float:
+        """Mean drive force (N) over the cycle ``v`` (Gauss quadrature in time)."""
+        W = col.unpack(v)[1]
+        return float(np.dot(np.tile(col.weights, col.N), W[:, :, -1].ravel()) / col.N)
+
+    def speed_per_parameter(self, hp: 'HopfPoint') -> float:
+        """|du/da| of the steady state: 1 (the parameter is the speed)."""
+        return 1.0
 
     def pointwise(self, k: int, model=None):
         """Return an evaluator of f, h and derivatives at k points from the Model's functions.
