@@ -22,6 +22,7 @@ import numpy as np
 import pytest
 
 from mp3_analysis.nonlinear import timedomain as td
+from mp3_analysis.nonlinear.continuation import HopfStart, predicted_orbit
 from mp3_analysis.nonlinear.cycles import cycle_branch
 from mp3_analysis.nonlinear.throttle import throttle_point
 from mp3_analysis.nonlinear.vehicle import hopf_point
@@ -53,10 +54,10 @@ def sport_weave():
 
 @pytest.fixture(scope='module')
 def sport_throttle(sport_weave):
-    """The sport_2004 weave at a constant drive force (speed free), up to about 430 N."""
+    """The sport_2004 weave at a constant drive force (speed free), past 426 N."""
     model, hp, _branch, _point = sport_weave
     tp = throttle_point(hp)
-    branch = cycle_branch(tp, (hp.speed - 10, hp.speed + 10), n_points=16, n_elements=20,
+    branch = cycle_branch(tp, (hp.speed - 10, hp.speed + 10), n_points=20, n_elements=20,
                           ds_max=1.5)
     picked = min((p for p in branch.points if p.stable), key=lambda p: abs(p.a - 400.0))
     return model, tp, branch, picked
@@ -67,11 +68,12 @@ def test_mp3_wobble_cycle_is_unstable_below_the_crossing(mp3_wobble):
     assert hp.hopf.verdict == 'subcritical'
     assert point.a < hp.speed and not point.stable
     assert abs(point.a - 43.1) < 0.5
-    # near the Hopf point the cycle follows the l1 law (measured ratio 1.06 at 0.2 deg)
+    # near the Hopf point the cycle follows the l1 law up to the offset of
+    # test_amplitude_follows_the_l1_law_near_the_hopf_point (measured +0.012 deg at 0.2 deg)
     first = branch.points[0]
     law = hp.hopf.amplitude_coefficients()[hp.dae.index('delta')] * math.sqrt(
         abs(first.a - hp.speed))
-    assert branch.amplitude(first, 'delta') / law == pytest.approx(1.0, abs=0.1)
+    assert abs(math.degrees(branch.amplitude(first, 'delta') - law)) < 0.015
 
 
 def test_mp3_wobble_start_on_the_cycle_returns_after_one_period(mp3_wobble):
@@ -146,3 +148,40 @@ def test_held_weave_cycle_is_not_a_cycle_at_a_constant_drive_force(sport_weave,
     cycle = math.degrees(held.amplitude(point, 'delta'))
     # measured: 3.0 -> 6.2 deg of steer and 46.51 -> 46.15 m/s in 6 s
     assert run.steer_amp_deg > 1.5 * cycle and run.speed_drift_mps < -0.2
+
+
+def _law_check(hp, branch, steers):
+    """(amplitude, l1 law) in deg at the cycles the law puts at the given steer (deg)."""
+    h, k = hp.hopf, hp.dae.index('delta')
+    coeff = h.amplitude_coefficients()[k]
+    start = HopfStart(hp.y0, hp.w0, hp.a0, hp.at, h)
+    out = []
+    for steer in steers:
+        da = h.cycle_side() * (math.radians(steer) / coeff) ** 2
+        got = branch.cont.at_parameter(predicted_orbit(branch.col, start, hp.a0 + da),
+                                       hp.a0 + da)
+        assert got is not None
+        out.append((math.degrees(branch.col.amplitude(got.v, k)),
+                    math.degrees(coeff * math.sqrt(abs(da)))))
+    return np.array(out)
+
+
+def test_amplitude_follows_the_l1_law_near_the_hopf_point(sport_weave, mp3_wobble):
+    # The l1 law holds up to a constant offset of the amplitude: amplitude = law + c + O(da)
+    # with c = 0.0037 deg (sport_2004 weave), about 0.01 deg (mp3 wobble). An additive c is
+    # what a term in |x| x of the vector field gives (first harmonic 8/(3 pi) A^2: a
+    # quadratic amplitude term that the C^3 normal form has not; the Magic Formula's |camber|
+    # terms are of that kind). So the relative error shrinks with da down to about 0.3 deg,
+    # then grows as c / amplitude; the tolerance is on the offset: constant to 15 % between
+    # 0.1 and 0.05 deg, and after removing it the law's error falls with da (measured
+    # -1.4 %, -0.6 %, -0.3 % at 0.8, 0.4, 0.2 deg), as an O(da) correction does.
+    _m, hp, branch, _p = sport_weave
+    amp, law = _law_check(hp, branch, (0.8, 0.4, 0.2, 0.1, 0.05)).T
+    offset = amp - law
+    assert 0 < offset[3] < 0.005 and offset[4] == pytest.approx(offset[3], rel=0.15)
+    rel = (amp - law - offset[3:].mean()) / law
+    assert abs(rel[0]) > abs(rel[1]) > abs(rel[2]) and abs(rel[2]) < 0.005
+    assert abs(rel[0]) < 0.02
+    _m, hp, branch, _p = mp3_wobble
+    amp, law = _law_check(hp, branch, (0.4, 0.2)).T
+    assert np.all(np.abs(amp - law) < 0.015)                 # measured 0.0096, 0.0118 deg

@@ -21,9 +21,9 @@ from mp3_analysis.cli.common import (
     progress_printer,
     write_rows,
 )
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_analysis.nonlinear.throttle import THROTTLE_FIELDS, throttle_row
 from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
-from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.errors import InputError
 
 FIELDS = ['vehicle', 'model', 'radius_m', 'mode', 'branch', 'direction', 'sweep_speed_mps',

@@ -21,18 +21,19 @@ import sys
 import numpy as np
 
 from mp3_analysis.cli.common import load_model, progress_printer, write_rows
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_analysis.nonlinear.cycles import cycle_branch
 from mp3_analysis.nonlinear.figure import bifurcation_figure, steady_stability
 from mp3_analysis.nonlinear.throttle import throttle_point, throttle_row
 from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
-from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.errors import InputError
 from mp3_sim.model import Model
 
-FIELDS = ['vehicle', 'model', 'mode', 'drive', 'hopf_speed_mps', 'speed_mps', 'period_s', 'freq_hz',
-          'steer_amp_deg', 'roll_amp_deg', 'floquet_max_abs', 'floquet_leading', 'stable',
+FIELDS = ['vehicle', 'model', 'mode', 'drive', 'hopf_speed_mps', 'speed_mps', 'period_s',
+          'freq_hz', 'steer_amp_deg', 'roll_amp_deg', 'floquet_max_abs', 'floquet_leading', 'stable',
           'fold', 'drive_force_mean_n', 'newton_iterations', 'residual']
-FOLD_FIELDS = ['vehicle', 'model', 'mode', 'drive', 'hopf_speed_mps', 'fold_speed_mps']
+FOLD_FIELDS = ['vehicle', 'model', 'mode', 'drive', 'hopf_speed_mps', 'fold_speed_mps',
+               'fold_drive_force_n']
 
 
 def add_parser(sub):

@@ -3,10 +3,11 @@
 """Limit-cycle branches of a vehicle mode, continued in speed from its Hopf point.
 
 The vehicle DAE (:mod:`.vehicle`: speed held, drive force algebraic; or :mod:`.throttle`:
-drive force constant, the continuation parameter, speed free) is discretized by collocation (:mod:`.collocation`) and continued by pseudo-arclength (:mod:`.continuation`)
-from the cycle that the l1 law predicts just beside the Hopf point. The branch stops at the
-end of the speed range, at ``max_steer`` of steer amplitude (beyond the tyre and contact models'
-range, as the simulator's own limit), or after ``n_points`` cycles.
+drive force constant, the continuation parameter, speed free) is discretized by collocation
+(:mod:`.collocation`) and continued by pseudo-arclength (:mod:`.continuation`) from the cycle
+that the l1 law predicts just beside the Hopf point. The branch stops at the end of the speed
+range (the cycles' held or mean speed), at ``max_steer`` of steer amplitude (beyond the tyre
+and contact models' range, as the simulator's own limit), or after ``n_points`` cycles.
 """
 
 import math

@@ -13,11 +13,11 @@ import math
 
 import numpy as np
 
+from mp3_analysis.modes.sweep import EigenSweep
 from mp3_analysis.nonlinear import timedomain as td
 from mp3_analysis.nonlinear.cycles import cycle_branch
 from mp3_analysis.nonlinear.figure import bifurcation_figure, steady_stability
 from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
-from mp3_analysis.modes.sweep import EigenSweep
 from mp3_sim.codegen import compiler
 
 VEHICLES = (('mp3', 'three-wheeler'), ('scooter_2w', 'two-wheeler'))
