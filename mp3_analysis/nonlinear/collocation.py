@@ -21,12 +21,21 @@ collocation equations map a perturbation of the element's start to its end; the 
 the elements is the discrete monodromy, whose eigenvalues are the Floquet multipliers.
 """
 
+from collections.abc import Callable, Sequence
+from typing import Any
+
 import casadi as ca
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
+
+#: f, h and their derivatives at the collocation points, by name (:func:`pointwise_from_phi`).
+Points = dict[str, Any]
+#: ``(yc (n, k), wc (m, k), a) -> Points``.
+PointwiseFn = Callable[[np.ndarray, np.ndarray, float], Points]
 
 
-def _lagrange(nodes):
+def _lagrange(nodes: np.ndarray) -> tuple[list[np.poly1d], np.ndarray, np.ndarray]:
     """Basis data on ``nodes`` (d + 1,) in [0, 1]: polynomials, derivatives at the nodes, ends."""
     polys = []
     for r, tr in enumerate(nodes):
@@ -40,14 +49,15 @@ def _lagrange(nodes):
     return polys, deriv, end
 
 
-def blocks(arr, rows: int, cols: int, k: int) -> np.ndarray:
+def blocks(arr: Any, rows: int, cols: int, k: int) -> np.ndarray:
     """(k, rows, cols) blocks from CasADi's mapped (rows, k cols) horizontal concatenation."""
     arr = np.asarray(arr)
     return arr.reshape(rows, k, cols).transpose(1, 0, 2) if rows * cols else \
         np.zeros((k, rows, cols))
 
 
-def pointwise_from_phi(phi: ca.Function, k: int, consts=()):
+def pointwise_from_phi(phi: ca.Function, k: int,
+                       consts: Sequence[ArrayLike] = ()) -> PointwiseFn:
     """Return an evaluator of f, h and their exact derivatives at k points (one CasADi call).
 
     Returns ``evaluate(yc (n, k), wc (m, k), a) -> dict`` with 'f' (k, n), 'h' (k, m), 'fy'
@@ -62,7 +72,7 @@ def pointwise_from_phi(phi: ca.Function, k: int, consts=()):
         f, h, ca.jacobian(f, y), ca.jacobian(f, z), ca.jacobian(f, a), ca.jacobian(h, y),
         ca.jacobian(h, z), ca.jacobian(h, a)]).map(k)
 
-    def evaluate(yc, wc, a_value):
+    def evaluate(yc: np.ndarray, wc: np.ndarray, a_value: float) -> Points:
         out = [np.array(o) for o in point(yc, wc, np.full((1, k), a_value), *values)]
         return {'f': out[0].T, 'h': out[1].T.reshape(k, m), 'fy': blocks(out[2], n, n, k),
                 'fw': blocks(out[3], n, m, k), 'fa': out[4].T.reshape(k, n),
@@ -78,8 +88,8 @@ class Collocation:
     ``size`` (unknowns), ``weights`` (d,: Gauss weights on [0, 1]).
     """
 
-    def __init__(self, phi: ca.Function, n_elements: int = 40, degree: int = 4, consts=(),
-                 pointwise=None):
+    def __init__(self, phi: ca.Function, n_elements: int = 40, degree: int = 4,
+                 consts: Sequence[ArrayLike] = (), pointwise: PointwiseFn | None = None):
         """Set up the mesh, the basis and the pointwise derivatives.
 
         ``consts``: values of the inputs of ``phi`` after (y, w, a), held fixed.
@@ -97,7 +107,7 @@ class Collocation:
         self._pointwise = pointwise or pointwise_from_phi(phi, self.N * self.d, consts)
         self._layout()
 
-    def _layout(self):
+    def _layout(self) -> None:
         """Index arrays of the unknowns and the constant part of the Jacobian."""
         n, m, N, d = self.n, self.m, self.N, self.d
         self.iY = np.arange(N * (d + 1) * n).reshape(N, d + 1, n)
@@ -125,11 +135,11 @@ class Collocation:
         self._const = (np.concatenate(rows), np.concatenate(cols), np.concatenate(vals))
 
     # ---- unknown vector ---------------------------------------------------------------
-    def pack(self, Y, W, T, a) -> np.ndarray:
+    def pack(self, Y: ArrayLike, W: ArrayLike, T: float, a: float) -> np.ndarray:
         """Unknown vector from Y (N, d + 1, n), W (N, d, m), period T and parameter a."""
         return np.concatenate([np.ravel(Y), np.ravel(W), [T, a]])
 
-    def unpack(self, v):
+    def unpack(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
         """(Y, W, T, a) views of an unknown vector."""
         Y = v[self.iY]
         W = v[self.iW]
@@ -139,7 +149,8 @@ class Collocation:
         """Return the normalized times s (N, d + 1) of the nodes of every element."""
         return (np.arange(self.N)[:, None] + self.nodes[None, :]) / self.N
 
-    def guess(self, orbit, algebraic, T, a) -> np.ndarray:
+    def guess(self, orbit: Callable[[np.ndarray], np.ndarray],
+              algebraic: Callable[[np.ndarray], np.ndarray], T: float, a: float) -> np.ndarray:
         """Unknowns from callables ``orbit(s) -> (k, n)`` and ``algebraic(y (k, n)) -> (k, m)``."""
         s = self.times()
         Y = orbit(s.ravel()).reshape(self.N, self.d + 1, self.n)
@@ -147,14 +158,14 @@ class Collocation:
         return self.pack(Y, W, T, a)
 
     # ---- residual and Jacobian ----------------------------------------------------------
-    def evaluate(self, v):
+    def evaluate(self, v: np.ndarray) -> Points:
         """Pointwise f, h and their derivatives at the collocation points (dict of arrays)."""
         Y, W, T, a = self.unpack(v)
         k = self.N * self.d
         out = self._pointwise(Y[:, 1:, :].reshape(k, self.n).T, W.reshape(k, self.m).T, a)
         return dict(out, T=T)
 
-    def residual(self, v, pts=None) -> np.ndarray:
+    def residual(self, v: np.ndarray, pts: Points | None = None) -> np.ndarray:
         """Collocation, algebraic and continuity residuals (the caller adds two rows)."""
         pts = pts or self.evaluate(v)
         Y, _W, T, _a = self.unpack(v)
@@ -164,7 +175,7 @@ class Collocation:
         cont = np.einsum('r,erk->ek', self.end, Y) - Y[np.roll(np.arange(N), -1), 0]
         return np.concatenate([coll.ravel(), pts['h'].ravel(), cont.ravel()])
 
-    def jacobian(self, v, pts=None):
+    def jacobian(self, v: np.ndarray, pts: Points | None = None) -> sp.csr_matrix:
         """Sparse Jacobian (rows: residual, columns: all unknowns), CSR."""
         pts = pts or self.evaluate(v)
         N, d, n, m = self.N, self.d, self.n, self.m
@@ -176,7 +187,7 @@ class Collocation:
         yc = self.iY[:, 1:, :].reshape(N * d, n)
         wc = self.iW.reshape(N * d, m)
 
-        def add(r_idx, c_idx, block):
+        def add(r_idx: np.ndarray, c_idx: np.ndarray, block: np.ndarray) -> None:
             rows.append(np.broadcast_to(r_idx[:, :, None], block.shape).ravel())
             cols.append(np.broadcast_to(c_idx[:, None, :], block.shape).ravel())
             vals.append(block.ravel())
@@ -192,7 +203,7 @@ class Collocation:
                                                      np.concatenate(cols))),
                              shape=(n_rows, self.size))
 
-    def phase_row(self, v_ref, pts_ref=None) -> np.ndarray:
+    def phase_row(self, v_ref: np.ndarray, pts_ref: Points | None = None) -> np.ndarray:
         """Integral phase condition row: sum_e,j b_j / N <Y_ej, f_ref(e, j)> = 0 (linear)."""
         pts_ref = pts_ref or self.evaluate(v_ref)
         row = np.zeros(self.size)
@@ -201,7 +212,7 @@ class Collocation:
         return row
 
     # ---- results ---------------------------------------------------------------------
-    def monodromy(self, v, pts=None) -> np.ndarray:
+    def monodromy(self, v: np.ndarray, pts: Points | None = None) -> np.ndarray:
         """Discrete monodromy matrix (n, n) of the orbit ``v`` (T and a held)."""
         pts = pts or self.evaluate(v)
         N, d, n, m = self.N, self.d, self.n, self.m
@@ -227,19 +238,19 @@ class Collocation:
             total = step @ total
         return total
 
-    def sample(self, v, per_element: int = 16) -> np.ndarray:
+    def sample(self, v: np.ndarray, per_element: int = 16) -> np.ndarray:
         """States on a fine grid of the orbit: (N per_element, n), s = k / (N per_element)."""
         Y = self.unpack(v)[0]
         t = np.arange(per_element) / per_element
         basis = np.array([[p(tt) for p in self.polys] for tt in t])      # (k, d + 1)
         return np.einsum('tr,erk->etk', basis, Y).reshape(-1, self.n)
 
-    def amplitude(self, v, k: int) -> float:
+    def amplitude(self, v: np.ndarray, k: int) -> float:
         """Half the peak-to-peak excursion of state k over the orbit (polynomial extrema)."""
         Y = self.unpack(v)[0][:, :, k]
         return 0.5 * (self._extreme(Y, 1.0) - self._extreme(Y, -1.0))
 
-    def _extreme(self, Yk, sign):
+    def _extreme(self, Yk: np.ndarray, sign: float) -> float:
         """Return max of sign * y_k over the orbit (each element's polynomial extrema)."""
         best = -np.inf
         for coef in Yk:

@@ -19,8 +19,12 @@ from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 from scipy.sparse.linalg import splu
 
+from mp3_analysis.nonlinear.collocation import Collocation
+from mp3_analysis.nonlinear.forms import FormsAt
+from mp3_analysis.nonlinear.hopf import HopfCharacter
 from mp3_sim.errors import InputError
 
 
@@ -40,11 +44,11 @@ class Fold(NamedTuple):
     """A fold (limit point) of the branch: where the parameter turns back."""
 
     a: float                    #: parameter at the fold (parabola vertex)
-    index: int                  #: branch point nearest the fold
+    nearest: int                #: index of the branch point nearest the fold
     v: np.ndarray               #: unknowns at the vertex (the same parabola, for any output)
 
 
-def floquet(monodromy):
+def floquet(monodromy: np.ndarray) -> tuple[np.ndarray, complex]:
     """Nontrivial Floquet multipliers (sorted by decreasing modulus) and the trivial one."""
     mu = np.linalg.eigvals(monodromy)
     k = int(np.argmin(np.abs(mu - 1.0)))
@@ -60,8 +64,9 @@ class Continuation:
     the largest residual below ``res_tol`` (in the units of the equations).
     """
 
-    def __init__(self, col, scales, a_scale=1.0, T_scale=1.0, tol=1e-10, res_tol=1e-10,
-                 max_iter=12):
+    def __init__(self, col: Collocation, scales: ArrayLike, a_scale: float = 1.0,
+                 T_scale: float = 1.0, tol: float = 1e-10, res_tol: float = 1e-10,
+                 max_iter: int = 12):
         """Fix the problem and the metric."""
         self.col = col
         self.tol, self.res_tol, self.max_iter = tol, res_tol, max_iter
@@ -72,7 +77,8 @@ class Continuation:
         metric[col.ia] = 1.0 / a_scale
         self.metric = metric
 
-    def correct(self, v, v_prev, last_row: np.ndarray, last_value: float):
+    def correct(self, v: np.ndarray, v_prev: np.ndarray, last_row: np.ndarray,
+                last_value: float) -> tuple[np.ndarray, int, float] | None:
         """Newton on [collocation; phase; last_row . v = last_value] from v: (v, its, res)."""
         col = self.col
         pts_prev = col.evaluate(v_prev)
@@ -97,7 +103,7 @@ class Continuation:
                 return v, it, float(np.max(np.abs(res)))
         return None
 
-    def at_parameter(self, v_guess, a) -> OrbitPoint | None:
+    def at_parameter(self, v_guess: np.ndarray, a: float) -> OrbitPoint | None:
         """Solve the orbit at fixed parameter a from v_guess (phase against the guess)."""
         row = np.zeros(self.col.size)
         row[self.col.ia] = 1.0
@@ -106,7 +112,7 @@ class Continuation:
         out = self.correct(v_guess, v_guess, row, a)
         return self._point(*out) if out else None
 
-    def _point(self, v, its, res) -> OrbitPoint:
+    def _point(self, v: np.ndarray, its: int, res: float) -> OrbitPoint:
         mu, _trivial = floquet(self.col.monodromy(v))
         _Y, _W, T, a = self.col.unpack(v)
         return OrbitPoint(a, T, v, mu, bool(np.all(np.abs(mu) < 1.0)), its, res)
@@ -145,17 +151,18 @@ class Continuation:
                 ds = min(1.5 * ds, ds_max)
         return out
 
-    def _distance(self, v0, v1):
+    def _distance(self, v0: np.ndarray, v1: np.ndarray) -> float:
         return float(np.linalg.norm((v1 - v0) * self.metric))
 
 
-def _turns(points):
+def _turns(points: list[OrbitPoint]) -> list[int]:
     """Return the indices k where the parameter increment changes sign at point k."""
     da = np.diff([p.a for p in points])
     return [k for k in range(1, len(da)) if da[k - 1] * da[k] < 0]
 
 
-def _vertex(points, k, metric):
+def _vertex(points: list[OrbitPoint], k: int,
+            metric: np.ndarray) -> tuple[float, np.ndarray]:
     """(a, v) at the vertex of the parabola a(s) through points k - 1, k, k + 1.
 
     v: the unknowns interpolated on the same parabola in s (for outputs at the fold).
@@ -183,7 +190,8 @@ def folds(points: list[OrbitPoint], metric: np.ndarray,
         local, j = points, k
         for _ in range(levels if cont is not None and k >= 2 else 0):
             # from the point before the turn, along the secant that led to it, 8x shorter
-            step = np.linalg.norm((local[j].v - local[j - 1].v) * metric) / 8
+            step = float(np.linalg.norm((local[j].v - local[j - 1].v) * metric)) / 8
+            assert cont is not None
             fine = cont.walk(local[j - 2], local[j - 1], 40, step, ds=step,
                              keep_going=_stop_after_turn())
             turns = [i for i in _turns(fine) if i >= 2]
@@ -195,11 +203,11 @@ def folds(points: list[OrbitPoint], metric: np.ndarray,
     return out
 
 
-def _stop_after_turn(extra=2):
+def _stop_after_turn(extra: int = 2) -> Callable[[OrbitPoint], bool]:
     """keep_going for :func:`folds`: False ``extra`` points after the parameter turns."""
-    seen = []
+    seen: list[OrbitPoint] = []
 
-    def keep_going(point):
+    def keep_going(point: OrbitPoint) -> bool:
         if not seen or seen[-1] is not point:      # a failed step shows the same point again
             seen.append(point)
         turned = _turns(seen)
@@ -213,11 +221,11 @@ class HopfStart(NamedTuple):
     y0: np.ndarray      #: equilibrium states (n,)
     w0: np.ndarray      #: its algebraic variables (m,)
     a0: float           #: parameter at the Hopf point
-    at: object          #: :class:`.forms.FormsAt` there
-    hopf: object        #: :class:`.hopf.HopfCharacter` there
+    at: FormsAt         #: the derivative forms there
+    hopf: HopfCharacter  #: l1, dmu/da and the eigenvectors there
 
 
-def predicted_orbit(col, start: HopfStart, a: float) -> np.ndarray:
+def predicted_orbit(col: Collocation, start: HopfStart, a: float) -> np.ndarray:
     """Collocation unknowns of the cycle the l1 law predicts at parameter a (first order).
 
     ``y(s) = y*(a) + 2 Re(z q e^{2 pi i s})`` with ``|z|^2 = -mu' (a - a0) / (omega l1)``,
@@ -234,10 +242,10 @@ def predicted_orbit(col, start: HopfStart, a: float) -> np.ndarray:
     w_eq = start.w0 + at.algebraic_shift(np.concatenate([dy, [da]])).real
     z = np.sqrt(z2)
 
-    def orbit(s):
+    def orbit(s: np.ndarray) -> np.ndarray:
         return y_eq[None, :] + 2.0 * np.real(z * np.exp(2j * np.pi * s)[:, None] * h.q[None, :])
 
-    def algebraic(y):
+    def algebraic(y: np.ndarray) -> np.ndarray:
         if col.m == 0:
             return np.zeros((y.shape[0], 0))
         shift = np.array([at.algebraic_shift(np.concatenate([row - y_eq, [0.0]])).real
@@ -247,7 +255,8 @@ def predicted_orbit(col, start: HopfStart, a: float) -> np.ndarray:
 
 
 def branch_from_hopf(cont: Continuation, start: HopfStart, da: float, n_points: int,
-                     ds_max: float, keep_going=lambda p: True) -> list[OrbitPoint]:
+                     ds_max: float, keep_going: Callable[[OrbitPoint], bool] = lambda p: True,
+                     ) -> list[OrbitPoint]:
     """Cycles from the Hopf point: two at a0 + da and a0 + 2 da, then arclength.
 
     ``da`` must be on the side where the l1 law puts the cycle (:meth:`cycle_side`); it sets

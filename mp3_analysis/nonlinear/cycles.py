@@ -11,12 +11,21 @@ and contact models' range, as the simulator's own limit), or after ``n_points`` 
 """
 
 import math
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from mp3_analysis.nonlinear.collocation import Collocation
-from mp3_analysis.nonlinear.continuation import Continuation, HopfStart, branch_from_hopf, folds
+from mp3_analysis.nonlinear.continuation import (
+    Continuation,
+    Fold,
+    HopfStart,
+    OrbitPoint,
+    branch_from_hopf,
+    folds,
+)
+from mp3_analysis.nonlinear.vehicle import HopfPoint
+from mp3_sim.model import Model
 
 #: Steer amplitude (rad) of the first cycle beside the Hopf point: small, for the l1 law.
 FIRST_STEER = math.radians(0.2)
@@ -27,31 +36,31 @@ MAX_STEER = 0.6
 class CycleBranch(NamedTuple):
     """A branch of cycles with the problem it was solved on."""
 
-    hopf: object            #: :class:`.vehicle.HopfPoint`
+    hopf: HopfPoint         #: where it starts (speed held, or at a throttle)
     col: Collocation
     cont: Continuation
-    points: list            #: [:class:`.continuation.OrbitPoint`]
-    folds: list             #: [:class:`.continuation.Fold`]
+    points: list[OrbitPoint]
+    folds: list[Fold]
 
-    def speed(self, point) -> float:
+    def speed(self, point: OrbitPoint) -> float:
         """Forward speed (m/s) of a cycle: the held speed, or the mean speed (throttle)."""
         return self.hopf.dae.speed(self.col, point.v)
 
-    def fold_speed(self, fold) -> float:
+    def fold_speed(self, fold: Fold) -> float:
         """Forward speed (m/s) at a fold (:class:`.continuation.Fold`)."""
         return self.hopf.dae.speed(self.col, fold.v)
 
-    def fold_force(self, fold) -> float:
+    def fold_force(self, fold: Fold) -> float:
         """Mean drive force (N) at a fold."""
         return self.hopf.dae.drive_force(self.col, fold.v)
 
-    def amplitude(self, point, name) -> float:
+    def amplitude(self, point: OrbitPoint, name: str) -> float:
         """Half peak-to-peak of model state ``name`` on the cycle (its unit, rad for angles)."""
         return self.col.amplitude(point.v, self.hopf.dae.index(name))
 
-    def rows(self) -> list:
+    def rows(self) -> list[dict[str, Any]]:
         """One dict per cycle: speed, period, steer and roll amplitude, Floquet, stability."""
-        fold_at = {f.index for f in self.folds}
+        fold_at = {f.nearest for f in self.folds}
         out = []
         dae = self.hopf.dae
         for k, p in enumerate(self.points):
@@ -69,8 +78,9 @@ class CycleBranch(NamedTuple):
         return out
 
 
-def cycle_branch(hp, speed_range, n_points=30, n_elements=40, degree=4, fast_model=None,
-                 max_steer=MAX_STEER, ds_max=0.5) -> CycleBranch:
+def cycle_branch(hp: HopfPoint, speed_range: tuple[float, float], n_points: int = 30,
+                 n_elements: int = 40, degree: int = 4, fast_model: Model | None = None,
+                 max_steer: float = MAX_STEER, ds_max: float = 0.5) -> CycleBranch:
     """Continue the cycles born at the Hopf point ``hp`` within ``speed_range`` (m/s).
 
     ``fast_model``: a (compiled) Model of the same vehicle whose functions evaluate the
@@ -95,7 +105,7 @@ def cycle_branch(hp, speed_range, n_points=30, n_elements=40, degree=4, fast_mod
     da = h.cycle_side() * (FIRST_STEER / coeff[steer]) ** 2
     lo, hi = speed_range
 
-    def keep_going(p):
+    def keep_going(p: OrbitPoint) -> bool:
         return lo <= dae.speed(col, p.v) <= hi and col.amplitude(p.v, steer) < max_steer
     start = HopfStart(hp.y0, hp.w0, hp.a0, hp.at, h)
     points = branch_from_hopf(cont, start, da, n_points, ds_max=ds_max, keep_going=keep_going)

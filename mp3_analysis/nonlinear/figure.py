@@ -8,22 +8,31 @@ roots are stable, dashed where one is not), from the linear sweep.
 """
 
 import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
-def steady_stability(sweep):
+    from mp3_analysis.modes.sweep import EigenSweep
+    from mp3_analysis.nonlinear.cycles import CycleBranch
+
+
+def steady_stability(sweep: 'EigenSweep') -> tuple[np.ndarray, np.ndarray]:
     """(speeds (k,), stable (k,) bool): every physical root of the steady state stable."""
-    worst = {}
+    worst: dict[float, float] = {}
     for r in sweep.rows():
         worst[r['speed_mps']] = max(worst.get(r['speed_mps'], -math.inf), r['re'])
     speeds = np.array(sorted(worst))
     return speeds, np.array([worst[v] < 0 for v in speeds])
 
 
-def _runs(mask):
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
     """Index runs [(start, stop)] of equal values of a bool array, overlapping by one."""
-    out, start = [], 0
+    out: list[tuple[int, int]] = []
+    start = 0
     for k in range(1, len(mask) + 1):
         if k == len(mask) or mask[k] != mask[start]:
             out.append((start, min(k + 1, len(mask))))
@@ -31,7 +40,8 @@ def _runs(mask):
     return out
 
 
-def bifurcation_figure(branches, steady, title):
+def bifurcation_figure(branches: Sequence['CycleBranch'],
+                       steady: tuple[np.ndarray, np.ndarray], title: str) -> 'Figure':
     """Figure with steer and roll amplitude (deg) against speed; returns the matplotlib Figure.
 
     ``branches``: [:class:`.cycles.CycleBranch`]; ``steady``: :func:`steady_stability`.

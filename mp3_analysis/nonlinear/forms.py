@@ -22,9 +22,12 @@ The forms are real multilinear; complex arguments are expanded into real and ima
 """
 
 import itertools
+from collections.abc import Callable, Sequence
+from typing import Any, cast
 
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 class ReducedForms:
@@ -40,7 +43,7 @@ class ReducedForms:
     (0.0, -6.0)
     """
 
-    def __init__(self, phi: ca.Function, consts=()):
+    def __init__(self, phi: ca.Function, consts: Sequence[ArrayLike] = ()):
         """Build the CasADi functions of the first, second and third derivative forms.
 
         ``consts``: values of any further inputs of ``phi`` after (y, w, a), held fixed.
@@ -50,7 +53,7 @@ class ReducedForms:
         n, m = self.n, self.m
         xi = ca.SX.sym('xi', n + 1 + m)
         d1, d2, d3 = (ca.SX.sym(f'd{k}', n + 1 + m) for k in (1, 2, 3))
-        f, h = phi(xi[:n], xi[n + 1:], xi[n], *[ca.DM(c) for c in consts])
+        f, h = phi(xi[:n], xi[n + 1:], xi[n], *[ca.DM(cast(Any, np.asarray(c, float))) for c in consts])
         # the parameter's own equation a' = 0 keeps the extended field square
         field = ca.vertcat(f, ca.SX(1, 1), h)
         first = ca.jtimes(field, xi, d1)
@@ -61,7 +64,7 @@ class ReducedForms:
         self._d2 = ca.Function('d2', [xi, d1, d2], [second])
         self._d3 = ca.Function('d3', [xi, d1, d2, d3], [third])
 
-    def at(self, y, w, a) -> 'FormsAt':
+    def at(self, y: ArrayLike, w: ArrayLike, a: float) -> 'FormsAt':
         """Evaluate the forms at the point (y, w, a), an equilibrium (``h`` vanishes there)."""
         xi = np.concatenate([np.asarray(y, float).ravel(), [float(a)],
                              np.asarray(w, float).ravel()])
@@ -75,7 +78,7 @@ class FormsAt:
     take directions in y (n,) or in (y, a) (n + 1,), real or complex.
     """
 
-    def __init__(self, forms, xi):
+    def __init__(self, forms: ReducedForms, xi: np.ndarray):
         """Evaluate the Jacobian and factor the algebraic block."""
         self.forms, self.xi = forms, xi
         n, m = forms.n, forms.m
@@ -91,7 +94,7 @@ class FormsAt:
         self.F_a = reduced[:n, n]
         self.value = np.array(forms._value(xi)).ravel()
 
-    def _lift(self, v):
+    def _lift(self, v: ArrayLike) -> np.ndarray:
         """xi_v = (v, w_v) for a direction v in y or (y, a) (complex allowed)."""
         v = np.asarray(v)
         v = np.concatenate([v, np.zeros(self._ny - v.size, v.dtype)])
@@ -99,36 +102,36 @@ class FormsAt:
             return v
         return np.concatenate([v, -np.linalg.solve(self._hw, self._hy @ v)])
 
-    def algebraic_shift(self, v) -> np.ndarray:
+    def algebraic_shift(self, v: ArrayLike) -> np.ndarray:
         """w_v = -h_w^-1 h_(y,a) v (m,): first-order change of w along a direction v."""
         return self._lift(v)[self._ny:]
 
-    def _w_only(self, r):
+    def _w_only(self, r: np.ndarray) -> np.ndarray:
         """(0, -h_w^-1 r_h): the algebraic part of a second derivative of the lift."""
         out = np.zeros(r.size, r.dtype)
         if self.forms.m:
             out[self._ny:] = -np.linalg.solve(self._hw, r[self._ny:])
         return out
 
-    def _project(self, r):
+    def _project(self, r: np.ndarray) -> np.ndarray:
         """P(r) = r_f - f_w h_w^-1 r_h, restricted to the n states."""
         out = r[:self._ny]
         if self.forms.m:
             out = out - self._fw @ np.linalg.solve(self._hw, r[self._ny:])
         return out[:self.forms.n]
 
-    def _d2(self, u, v):
+    def _d2(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         return _complex_form(lambda *a: np.array(self.forms._d2(self.xi, *a)).ravel(), (u, v))
 
-    def _d3(self, u, v, s):
+    def _d3(self, u: np.ndarray, v: np.ndarray, s: np.ndarray) -> np.ndarray:
         return _complex_form(lambda *a: np.array(self.forms._d3(self.xi, *a)).ravel(),
                              (u, v, s))
 
-    def B(self, u, v) -> np.ndarray:
+    def B(self, u: ArrayLike, v: ArrayLike) -> np.ndarray:
         """Return the second derivative form of F, d^2 F(y + s u + t v) / (ds dt) at 0."""
         return self._project(self._d2(self._lift(u), self._lift(v)))
 
-    def C(self, u, v, s) -> np.ndarray:
+    def C(self, u: ArrayLike, v: ArrayLike, s: ArrayLike) -> np.ndarray:
         """Return the third derivative form of F in the directions u, v, s."""
         xu, xv, xs = self._lift(u), self._lift(v), self._lift(s)
         total = self._d3(xu, xv, xs)
@@ -137,12 +140,13 @@ class FormsAt:
         return self._project(total)
 
 
-def _complex_form(real_form, args):
+def _complex_form(real_form: Callable[..., np.ndarray],
+                  arguments: Sequence[ArrayLike]) -> np.ndarray:
     """Evaluate a real multilinear form at complex arguments (sum over real/imag parts)."""
-    args = [np.asarray(a) for a in args]
+    args = [np.asarray(a) for a in arguments]
     if not any(np.iscomplexobj(a) for a in args):
         return real_form(*[a.astype(float) for a in args])
-    total = 0.0
+    total: Any = 0.0
     for parts in itertools.product((0, 1), repeat=len(args)):
         vecs = [a.imag if k else a.real for a, k in zip(args, parts)]
         if any(not v.any() for v in vecs):

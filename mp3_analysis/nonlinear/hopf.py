@@ -19,11 +19,15 @@ hence the fixed normalization).
 """
 
 import math
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from mp3_sim.errors import InputError
+
+if TYPE_CHECKING:
+    from mp3_analysis.nonlinear.forms import FormsAt
 
 
 class HopfCharacter(NamedTuple):
@@ -54,7 +58,7 @@ class HopfCharacter(NamedTuple):
         return -int(np.sign(self.dmu_da * self.l1))
 
 
-def pair_index(eigenvalues, omega_guess=None) -> int:
+def pair_index(eigenvalues: ArrayLike, omega_guess: float | None = None) -> int:
     """Index of the root of the pair closest to the imaginary axis (Im > 0).
 
     With ``omega_guess`` (rad/s), the root with Im > 0 closest to ``i omega_guess``.
@@ -68,7 +72,8 @@ def pair_index(eigenvalues, omega_guess=None) -> int:
     return int(upper[np.argmin(np.abs(lam[upper] - 1j * omega_guess))])
 
 
-def eigenvectors(a_matrix, omega_guess=None):
+def eigenvectors(a_matrix: np.ndarray, omega_guess: float | None = None,
+                 ) -> tuple[complex, np.ndarray, np.ndarray]:
     """(lambda, q, p): the pair root, right and left eigenvectors normalised as Kuznetsov's."""
     lam, vecs = np.linalg.eig(a_matrix)
     k = pair_index(lam, omega_guess)
@@ -80,7 +85,7 @@ def eigenvectors(a_matrix, omega_guess=None):
     return lam[k], q, p
 
 
-def first_lyapunov(at, omega_guess=None) -> HopfCharacter:
+def first_lyapunov(at: 'FormsAt', omega_guess: float | None = None) -> HopfCharacter:
     """Kuznetsov's l1 at a :class:`~.forms.FormsAt` point, and d Re(lambda) / d a.
 
     The point should be an equilibrium with a pair on (or very near) the imaginary axis; the

@@ -10,15 +10,19 @@ means for a rider.
 """
 
 import math
+from typing import Any
 
 import numpy as np
 
 from mp3_analysis.modes.sweep import EigenSweep
 from mp3_analysis.nonlinear import timedomain as td
-from mp3_analysis.nonlinear.cycles import cycle_branch
+from mp3_analysis.nonlinear.cycles import CycleBranch, cycle_branch
 from mp3_analysis.nonlinear.figure import bifurcation_figure, steady_stability
-from mp3_analysis.nonlinear.vehicle import crossing_hopf_points, hopf_row
+from mp3_analysis.nonlinear.vehicle import HopfPoint, crossing_hopf_points, hopf_row
 from mp3_sim.codegen import compiler
+
+Row = dict[str, Any]
+Found = list[tuple[dict[str, Any], HopfPoint]]
 
 VEHICLES = (('mp3', 'three-wheeler'), ('scooter_2w', 'two-wheeler'))
 #: Top speed (m/s) searched for a wobble crossing beyond the study's grid.
@@ -29,7 +33,7 @@ CYCLE_FIELDS = ['vehicle', 'speed_mps', 'period_s', 'steer_amp_deg', 'roll_amp_d
                 'floquet_max_abs', 'stable', 'fold']
 
 
-def _hopf_rows(st, name, variant):
+def _hopf_rows(st: Any, name: str, variant: str) -> tuple[EigenSweep, Found, list[Row]]:
     """Hopf rows of the study's own straight-running sweep (cached: no extra sweep)."""
     sweep = st.eigen(name, variant, math.inf)
     found = crossing_hopf_points(sweep)
@@ -37,7 +41,7 @@ def _hopf_rows(st, name, variant):
                           for c, hp in found]
 
 
-def _wobble_beyond(st, name, top):
+def _wobble_beyond(st: Any, name: str, top: float) -> tuple[EigenSweep, Found, list[Row]]:
     """Hopf rows of the wobble above the study's grid (the scooter's is near 56 m/s)."""
     sweep = EigenSweep(st.model(name, 'simplified'), np.arange(top, WOBBLE_TOP + 1e-9, 1.0))
     found = crossing_hopf_points(sweep, modes=('wobble',))
@@ -45,17 +49,17 @@ def _wobble_beyond(st, name, top):
                           for c, hp in found]
 
 
-def _table(rows, fields):
+def _table(rows: list[Row], fields: list[str]) -> str:
     head = '| ' + ' | '.join(fields) + ' |\n|' + '---|' * len(fields) + '\n'
     return head + ''.join('| ' + ' | '.join(_cell(r[k]) for k in fields) + ' |\n'
                           for r in rows)
 
 
-def _cell(v):
+def _cell(v: object) -> str:
     return f'{v:.4g}' if isinstance(v, float) else str(v)
 
 
-def _rider(name, label, hp, branch):
+def _rider(name: str, label: str, hp: HopfPoint, branch: CycleBranch) -> str:
     """One sentence: what the wobble's Hopf character means for a rider of this vehicle."""
     h, v0 = hp.hopf, hp.speed
     if h.verdict == 'supercritical':
@@ -75,7 +79,7 @@ def _rider(name, label, hp, branch):
             f'of more than about {amp:.1f} deg starts a wobble that grows; {fold}.')
 
 
-def nonlinear_page(st):
+def nonlinear_page(st: Any) -> tuple[str, str]:
     """Report page ``(title, markdown)``; writes the figures and CSV files it shows."""
     from mp3_analysis.study.figures import save
     quick = st.quick

@@ -20,6 +20,7 @@ rigid-contact loads z (N), a = drive force (N), h = g / weight.
 
 import copy
 import math
+import weakref
 from collections.abc import Callable
 
 import casadi as ca
@@ -126,12 +127,15 @@ class ThrottleDAE:
         return float(abs(np.linalg.solve(hp.at.A, hp.at.F_a)[self.iu]))
 
 
+#: the ThrottleDAE of each held DAE (weak keys: it goes with the held DAE)
+_THROTTLE: 'weakref.WeakKeyDictionary[VehicleDAE, ThrottleDAE]' = weakref.WeakKeyDictionary()
+
+
 def throttle_dae(held: VehicleDAE) -> ThrottleDAE:
     """The ThrottleDAE of the held DAE's model (one per held DAE: its forms are reused)."""
-    cached = getattr(held, '_throttle', None)
+    cached = _THROTTLE.get(held)
     if cached is None:
-        cached = ThrottleDAE(held.model, held.steering_torque)
-        held._throttle = cached
+        cached = _THROTTLE[held] = ThrottleDAE(held.model, held.steering_torque)
     return cached
 
 

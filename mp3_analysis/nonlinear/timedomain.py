@@ -17,14 +17,18 @@ what the drag and the tyres' longitudinal slip make of the oscillation
 """
 
 import math
-from typing import NamedTuple
+from collections.abc import Callable
+from typing import Any, NamedTuple
 
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from mp3_analysis.nonlinear.continuation import OrbitPoint
+from mp3_analysis.nonlinear.cycles import CycleBranch
 from mp3_analysis.nonlinear.throttle import straight_at_force
-from mp3_sim.simulate import simulate
-from mp3_sim.trim import straight
+from mp3_sim.model import Model
+from mp3_sim.simulate import SimResult, simulate
+from mp3_sim.trim import TrimResult, straight
 
 #: Largest RK4 step (s): 2000 steps per second, at least 100 per period.
 MAX_STEP = 5e-4
@@ -46,14 +50,14 @@ class Run(NamedTuple):
     speed_mps: float            #: mean forward speed u over the last period run
 
 
-def orbit_state(branch, point, s=0.0) -> np.ndarray:
+def orbit_state(branch: CycleBranch, point: OrbitPoint, s: float = 0.0) -> np.ndarray:
     """Model state (nx,) on the cycle at normalized time s (u = the held speed)."""
     k = round(s * branch.col.N * 16) % (branch.col.N * 16)
     y = branch.col.sample(point.v, 16)[k]
     return branch.hopf.dae.full_state(y, point.a)
 
 
-def drive_force(branch, point):
+def drive_force(branch: CycleBranch, point: OrbitPoint) -> Callable[[float], float]:
     """Periodic drive force (N) of the cycle as a function of time t (s), starting at s = 0."""
     col = branch.col
     _Y, W, T, _a = col.unpack(point.v)
@@ -64,28 +68,31 @@ def drive_force(branch, point):
     spline = CubicSpline(np.append(s, s[0] + 1.0), np.append(force, force[0]),
                          bc_type='periodic')
 
-    def value(t):
+    def value(t: float) -> float:
         return float(spline((t / T) % 1.0))
     return value
 
 
-def _held_inputs(branch, point, dt):
+def _held_inputs(branch: CycleBranch, point: OrbitPoint,
+                 dt: float) -> Callable[[float], tuple[float, float]]:
     """Inputs (steering torque, drive force) of t along a held cycle: its own drive force."""
     force = drive_force(branch, point)
 
-    def value(t):
+    def value(t: float) -> tuple[float, float]:
         # the simulator holds an input over each step: sampling it at the step's middle
         # makes the hold second order (at the start, the spin rates kept a first-order error)
         return (0.0, force(t + 0.5 * dt))
     return value
 
 
-def _run(model, x0, speed, duration, dt, inputs, compiled):
+def _run(model: Model, x0: np.ndarray, speed: float, duration: float, dt: float,
+         inputs: Any, compiled: bool) -> SimResult:
     return simulate(model, duration, speed=speed, x0=x0, inputs=inputs, dt=dt,
                     compiled=compiled)
 
 
-def return_check(model, branch, point, compiled=False) -> float:
+def return_check(model: Model, branch: CycleBranch, point: OrbitPoint,
+                 compiled: bool = False) -> float:
     """Largest deviation after one period from the orbit's start, in units of the cycle.
 
     Each state's deviation is divided by its amplitude on the cycle (floored at 1e-3 of the
@@ -108,7 +115,8 @@ def return_check(model, branch, point, compiled=False) -> float:
     return float(np.max(np.abs(dev) / amp))
 
 
-def amplitude_after(model, x0, speed, period, periods, drive, compiled=False) -> Run:
+def amplitude_after(model: Model, x0: np.ndarray, speed: float, period: float, periods: int,
+                    drive: float, compiled: bool = False) -> Run:
     """Run ``periods`` periods from model state x0 at constant drive force ``drive`` (N)."""
     n = steps_per_period(period)
     res = _run(model, x0, speed, periods * period, period / n, (0.0, drive), compiled)
@@ -120,19 +128,20 @@ def amplitude_after(model, x0, speed, period, periods, drive, compiled=False) ->
                float(u[-1] - u[0]), float(res.t[-1]), float(np.mean(u[-n:])))
 
 
-def mean_drive_force(branch, point) -> float:
+def mean_drive_force(branch: CycleBranch, point: OrbitPoint) -> float:
     """Mean drive force (N) over the cycle (the parameter of a throttle branch)."""
     return branch.hopf.dae.drive_force(branch.col, point.v)
 
 
-def steady_state(model, branch, point):
+def steady_state(model: Model, branch: CycleBranch, point: OrbitPoint) -> TrimResult:
     """The straight-running steady state beside a cycle: at its speed, or its drive force."""
     if branch.hopf.dae.kind == 'throttle':
         return straight_at_force(model, point.a, branch.hopf.speed)
     return straight(model, point.a)
 
 
-def kicked_state(branch, point, trim, factor) -> np.ndarray:
+def kicked_state(branch: CycleBranch, point: OrbitPoint, trim: TrimResult,
+                 factor: float) -> np.ndarray:
     """Return the steady state plus ``factor`` times the cycle's deviation at s = 0."""
     x_cycle = orbit_state(branch, point)
     return np.asarray(trim.x, float) + factor * (x_cycle - np.asarray(trim.x, float))

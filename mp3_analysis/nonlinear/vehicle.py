@@ -20,16 +20,22 @@ value (0 in straight running), the other inputs at 0. The dissipation switch is 
 
 import copy
 import math
-from typing import NamedTuple
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike
 
-from mp3_analysis.nonlinear.collocation import Collocation, blocks
-from mp3_analysis.nonlinear.forms import ReducedForms
+from mp3_analysis.nonlinear.collocation import Collocation, PointwiseFn, blocks
+from mp3_analysis.nonlinear.forms import FormsAt, ReducedForms
 from mp3_analysis.nonlinear.hopf import HopfCharacter, eigenvectors, first_lyapunov
 from mp3_sim.errors import InputError
-from mp3_sim.trim import newton
+from mp3_sim.model import Model
+from mp3_sim.trim import TrimResult, newton
+
+if TYPE_CHECKING:
+    from mp3_analysis.modes.sweep import EigenSweep
 
 #: States that leave the symmetry plane (zero in straight running), with their rates.
 OUT_OF_PLANE = ('phi', 'delta', 'v', 'r', 'beta', 'frame_twist', 'rear_twist', 'rider_lean')
@@ -50,7 +56,7 @@ class VehicleDAE:
 
     kind = 'cruise'
 
-    def __init__(self, model, steering_torque: float = 0.0):
+    def __init__(self, model: Model, steering_torque: float = 0.0):
         """Build ``phi`` from the model's symbolic f and g (exact CasADi derivatives)."""
         self.model = model
         self.steering_torque = float(steering_torque)
@@ -76,9 +82,10 @@ class VehicleDAE:
                        np.array([self.steering_torque, 1.0 / max(model.total_weight(), 1.0)]))
         self._blocks = ca.Function('vehicle_blocks', [y, w, a, p, c], [
             ca.jacobian(rest, y), ca.jacobian(rest, w), ca.jacobian(h, y), ca.jacobian(h, w)])
-        self._forms = None
+        self._forms: ReducedForms | None = None
 
-    def reduced_jacobian(self, y, w, a, steering_torque=None) -> np.ndarray:
+    def reduced_jacobian(self, y: np.ndarray, w: np.ndarray, a: float,
+                         steering_torque: float | None = None) -> np.ndarray:
         """dF/dy (n, n) of the reduced field at (y, w, a), with another steering torque."""
         tau = self.steering_torque if steering_torque is None else steering_torque
         c = np.array([tau, self.consts[1][1]])
@@ -92,13 +99,13 @@ class VehicleDAE:
             self._forms = ReducedForms(self.phi, self.consts)
         return self._forms
 
-    def split(self, trim):
+    def split(self, trim: TrimResult) -> tuple[np.ndarray, np.ndarray, float]:
         """(y, w, a) of a steady state (:class:`mp3_sim.trim.TrimResult`)."""
         x = np.asarray(trim.x, float)
         return x[self.keep], np.concatenate([np.asarray(trim.z, float),
                                              [float(trim.u[1])]]), float(x[self.iu])
 
-    def full_state(self, y, a) -> np.ndarray:
+    def full_state(self, y: np.ndarray, a: float) -> np.ndarray:
         """Model state (nx,) from y and the held speed a."""
         return np.insert(np.asarray(y, float), self.iu, a)
 
@@ -119,7 +126,7 @@ class VehicleDAE:
         """|du/da| of the steady state: 1 (the parameter is the speed)."""
         return 1.0
 
-    def pointwise(self, k: int, model=None):
+    def pointwise(self, k: int, model: Model | None = None) -> PointwiseFn:
         """Return an evaluator of f, h and derivatives at k points from the Model's functions.
 
         The layout of :func:`.collocation.pointwise_from_phi`, built from ``f``, ``g`` and
@@ -133,7 +140,7 @@ class VehicleDAE:
         tau, scale = self.consts[1]
         p = self.consts[0]
 
-        def evaluate(yc, wc, a):
+        def evaluate(yc: np.ndarray, wc: np.ndarray, a: float) -> dict[str, np.ndarray]:
             x = np.insert(yc, iu, a, axis=0)
             u = np.zeros((nu, k))
             u[0], u[1] = tau, wc[-1]
@@ -152,7 +159,7 @@ class VehicleDAE:
                     'hy': hx[:, :, keep], 'hw': hw, 'ha': hx[:, :, iu]}
         return evaluate
 
-    def index(self, name) -> int:
+    def index(self, name: str) -> int:
         """Index of a model state in y (the state without u)."""
         if name not in self.state_names:
             raise InputError(f'no state {name!r} in the reduced state of {self.model.name}')
@@ -163,16 +170,18 @@ class HopfPoint(NamedTuple):
     """A Hopf point of a vehicle: the steady state and the Hopf data there."""
 
     speed: float            #: speed V at the Hopf point (m/s), refined on the reduced model
-    trim: object            #: :class:`mp3_sim.trim.TrimResult` there
-    dae: VehicleDAE         #: the DAE it was computed with
+    trim: TrimResult        #: the steady state there
+    #: the DAE it was computed with: :class:`VehicleDAE` (speed held) or
+    #: :class:`.throttle.ThrottleDAE` (constant drive force; then a0 is that force, N)
+    dae: Any
     y0: np.ndarray          #: reduced state
     w0: np.ndarray          #: loads and drive force
     a0: float               #: held forward speed u (= speed in straight running)
-    at: object              #: :class:`.forms.FormsAt`
+    at: FormsAt             #: the derivative forms there
     hopf: HopfCharacter     #: l1, dmu/dV, eigenvectors
 
 
-def symmetric(model, x) -> np.ndarray:
+def symmetric(model: Model, x: ArrayLike) -> np.ndarray:
     """Straight-running state ``x`` made exactly mirror-symmetric.
 
     The trim leaves out-of-plane states at rounding level (1e-12), not 0. The tyre laws have
@@ -192,7 +201,8 @@ def symmetric(model, x) -> np.ndarray:
     return x
 
 
-def hopf_point(model, trim, radius=math.inf, omega_guess=None, dae=None,
+def hopf_point(model: Model, trim: TrimResult, radius: float = math.inf,
+               omega_guess: float | None = None, dae: VehicleDAE | None = None,
                refine: int = 3) -> HopfPoint:
     """Hopf data at the crossing near the steady state ``trim``, refined in speed.
 
@@ -224,7 +234,7 @@ def hopf_point(model, trim, radius=math.inf, omega_guess=None, dae=None,
     return HopfPoint(float(trim.speed), trim, dae, y0, w0, a0, at, hopf)
 
 
-def _turn_slope(dae, trim, radius, omega):
+def _turn_slope(dae: VehicleDAE, trim: TrimResult, radius: float, omega: float) -> float:
     """Return d Re(lambda) / dV of the pair near i omega along the turn (central difference)."""
     h = TURN_SPEED_STEP * trim.speed
     re = []
@@ -237,7 +247,8 @@ def _turn_slope(dae, trim, radius, omega):
     return (re[1] - re[0]) / (2 * h)
 
 
-def crossing_hopf_points(sweep, modes=None) -> list:
+def crossing_hopf_points(sweep: 'EigenSweep', modes: Sequence[str] | None = None,
+                         ) -> list[tuple[dict[str, Any], HopfPoint]]:
     """(crossing, HopfPoint) for every complex-pair crossing of an EigenSweep.
 
     ``modes``: names to keep (default all main modes). Real-root crossings (freq_hz 0) are
@@ -259,7 +270,7 @@ def crossing_hopf_points(sweep, modes=None) -> list:
     return out
 
 
-def hopf_row(cross, hp) -> dict:
+def hopf_row(cross: dict[str, Any], hp: HopfPoint) -> dict[str, Any]:
     """Return the `hopf` fields of one crossing (docs/contracts.md)."""
     h, dae = hp.hopf, hp.dae
     coeff = np.degrees(h.amplitude_coefficients())
