@@ -86,7 +86,7 @@ def test_bautin_branch_passes_the_fold_at_the_closed_form_value():
     found = folds(points, cont.metric, cont)
     assert len(found) == 1
     assert found[0].a == pytest.approx(-0.25, abs=1e-7)        # measured 8e-9
-    k = found[0].index
+    k = found[0].nearest
     assert mus[k + 5:].max() > 0.5                # the walk came back on the outer branch
     for p in points:
         r = col.amplitude(p.v, 0)

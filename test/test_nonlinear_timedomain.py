@@ -137,11 +137,11 @@ def test_held_weave_cycle_is_not_a_cycle_at_a_constant_drive_force(sport_weave,
     model, _hp, held, point = sport_weave
     _m, _tp, throttle, _p = sport_throttle
     force = td.mean_drive_force(held, point)                           # 426 N at 46.5 m/s
-    pts = [p for p in throttle.points if p.stable]
-    forces = [p.a for p in pts]
-    assert min(forces) < force < max(forces)
-    speed = np.interp(force, forces, [throttle.speed(p) for p in pts])
-    steer = np.interp(force, forces, [throttle.amplitude(p, 'delta') for p in pts])
+    near = min((p for p in throttle.points if p.stable), key=lambda p: abs(p.a - force))
+    there = throttle.cont.at_parameter(near.v, force)              # the throttle cycle there
+    assert there is not None and there.stable                    # |mu| 0.987 (measured)
+    speed, steer = throttle.speed(there), throttle.amplitude(there, 'delta')
+    # measured: 44.97 m/s and 5.4 deg against 46.51 m/s and 3.0 deg held
     assert speed < point.a - 1.0 and steer > 1.5 * held.amplitude(point, 'delta')
     run = td.amplitude_after(model, td.orbit_state(held, point), point.a, point.period, 24,
                              force, compiled=True)

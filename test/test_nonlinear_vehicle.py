@@ -118,16 +118,28 @@ def test_hopf_command_prints_the_wobble_row():
      "use 'a:b'"),
     (['limit-cycles', 'mp3', '--mode', 'wobble', '--speeds', '2:20', '--out', 'x'],
      'no wobble crossing'),
+    (['hopf', 'mp3', '--speeds', '50:40:1'], 'need a <= b'),
+    (['hopf', 'mp3', '--speeds', 'nan,40'], 'finite'),
+    (['limit-cycles', 'mp3', '--mode', 'weave', '--speeds', '40:47', '--out', 'x'],
+     'no weave crossing'),
+    (['limit-cycles', 'mp3', '--mode', 'wobble', '--drive', 'gas', '--out', 'x'],
+     'invalid choice'),
+    (['limit-cycles', 'mp3', '--mode', 'wobble', '--points', '2', '--out', 'x'],
+     'between 3 and 1000'),
+    (['limit-cycles', 'mp3', '--mode', 'wobble', '--speeds', '40:inf', '--out', 'x'],
+     'need 0 < a < b'),
 ])
 def test_bad_input_is_one_line_and_exit_2(argv, words, tmp_path):
     argv = [str(tmp_path / a) if a == 'x' else a for a in argv]
-    try:
-        code, _out, err = _cli(argv)
-    except SystemExit as exc:                      # argparse's usage errors
-        code, err = exc.code, ''
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        try:
+            code = main(argv)
+        except SystemExit as exc:                  # argparse's usage errors
+            code = exc.code
     assert code == 2
-    if err:
-        assert len(err.strip().splitlines()) == 1 and words in err
+    assert len(err.getvalue().strip().splitlines()) == 1 and words in err.getvalue()
+    assert out.getvalue() == ''
     assert not any(tmp_path.iterdir())             # nothing written
 
 
