@@ -118,7 +118,7 @@ def test_hopf_command_prints_the_wobble_row():
      "use 'a:b'"),
     (['limit-cycles', 'mp3', '--mode', 'wobble', '--speeds', '2:20', '--out', 'x'],
      'no wobble crossing'),
-    (['hopf', 'mp3', '--speeds', '50:40:1'], 'need a <= b'),
+    (['hopf', 'mp3', '--speeds', '50:40:1'], "speed spec '50:40:1'"),
     (['hopf', 'mp3', '--speeds', 'nan,40'], 'finite'),
     (['limit-cycles', 'mp3', '--mode', 'weave', '--speeds', '40:47', '--out', 'x'],
      'no weave crossing'),

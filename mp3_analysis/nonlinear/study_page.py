@@ -18,6 +18,7 @@ from mp3_analysis.modes.sweep import EigenSweep
 from mp3_analysis.nonlinear import timedomain as td
 from mp3_analysis.nonlinear.cycles import CycleBranch, cycle_branch
 from mp3_analysis.nonlinear.figure import bifurcation_figure, steady_stability
+from mp3_analysis.nonlinear.throttle import throttle_row
 from mp3_analysis.nonlinear.vehicle import HopfPoint, crossing_hopf_points, hopf_row
 from mp3_sim.codegen import compiler
 
@@ -28,7 +29,8 @@ VEHICLES = (('mp3', 'three-wheeler'), ('scooter_2w', 'two-wheeler'))
 #: Top speed (m/s) searched for a wobble crossing beyond the study's grid.
 WOBBLE_TOP = 65.0
 HOPF_FIELDS = ['vehicle', 'model', 'mode', 'direction', 'speed_mps', 'freq_hz', 'l1',
-               'verdict', 'dre_dv', 'cycle_side', 'steer_amp_deg_per_sqrt_mps']
+               'verdict', 'dre_dv', 'cycle_side', 'steer_amp_deg_per_sqrt_mps', 'l1_throttle',
+               'verdict_throttle']
 CYCLE_FIELDS = ['vehicle', 'speed_mps', 'period_s', 'steer_amp_deg', 'roll_amp_deg',
                 'floquet_max_abs', 'stable', 'fold']
 
@@ -37,16 +39,23 @@ def _hopf_rows(st: Any, name: str, variant: str) -> tuple[EigenSweep, Found, lis
     """Hopf rows of the study's own straight-running sweep (cached: no extra sweep)."""
     sweep = st.eigen(name, variant, math.inf)
     found = crossing_hopf_points(sweep)
-    return sweep, found, [dict(hopf_row(c, hp), vehicle=name, model=variant)
-                          for c, hp in found]
+    return sweep, found, [dict(hopf_row(c, hp), vehicle=name, model=variant,
+                               **_throttle_cells(hp, variant)) for c, hp in found]
 
 
 def _wobble_beyond(st: Any, name: str, top: float) -> tuple[EigenSweep, Found, list[Row]]:
     """Hopf rows of the wobble above the study's grid (the scooter's is near 56 m/s)."""
     sweep = EigenSweep(st.model(name, 'simplified'), np.arange(top, WOBBLE_TOP + 1e-9, 1.0))
     found = crossing_hopf_points(sweep, modes=('wobble',))
-    return sweep, found, [dict(hopf_row(c, hp), vehicle=name, model='simplified')
-                          for c, hp in found]
+    return sweep, found, [dict(hopf_row(c, hp), vehicle=name, model='simplified',
+                               **throttle_row(hp)) for c, hp in found]
+
+
+def _throttle_cells(hp: HopfPoint, variant: str) -> Row:
+    """The throttle system's l1 and verdict (simplified models: the full ones' forms cost)."""
+    if variant != 'simplified':
+        return {'l1_throttle': '', 'verdict_throttle': ''}
+    return throttle_row(hp)
 
 
 def _table(rows: list[Row], fields: list[str]) -> str:
@@ -101,7 +110,13 @@ def nonlinear_page(st: Any) -> tuple[str, str]:
     parts.append('First Lyapunov coefficient l1 (Kuznetsov) at every complex-pair crossing '
                  'of straight running, speed held (docs/numerics.md, "Beyond linear"). '
                  'Subcritical: an unstable cycle exists on the linearly stable side; '
-                 'cycle_side says on which side of the crossing the cycle lives.\n\n'
+                 'cycle_side says on which side of the crossing the cycle lives. '
+                 'l1_throttle: the same crossing at a constant drive force with the speed '
+                 'free (what the simulator integrates and a rider at a fixed throttle has; '
+                 'simplified models): the weave\'s tyre drag slows the vehicle along a cycle '
+                 'and the verdict can change (the mp3 wobble is supercritical there, but its '
+                 'tiny stable cycle folds back 0.3 N above the Hopf force at 1 deg of steer; '
+                 'docs/numerics.md, "Speed held or free").\n\n'
                  + _table(hopf_rows, HOPF_FIELDS))
     branches, sentences, checks = [], [], []
     # the study runs on the virtual machine (no compile): 20 elements (the wobble is nearly
