@@ -54,7 +54,7 @@ def sport_weave():
 
 @pytest.fixture(scope='module')
 def sport_throttle(sport_weave):
-    """The sport_2004 weave at a constant drive force (speed free), past 426 N."""
+    """Continue the sport_2004 weave at a constant drive force (speed free), past 426 N."""
     model, hp, _branch, _point = sport_weave
     tp = throttle_point(hp)
     branch = cycle_branch(tp, (hp.speed - 10, hp.speed + 10), n_points=20, n_elements=20,
@@ -185,3 +185,23 @@ def test_amplitude_follows_the_l1_law_near_the_hopf_point(sport_weave, mp3_wobbl
     _m, hp, branch, _p = mp3_wobble
     amp, law = _law_check(hp, branch, (0.4, 0.2)).T
     assert np.all(np.abs(amp - law) < 0.015)                 # measured 0.0096, 0.0118 deg
+
+
+def test_mp3_wobble_at_a_throttle_folds_back_at_once(mp3_wobble):
+    # at a constant drive force (speed free) the mp3 wobble's l1 is negative: a stable cycle
+    # is born, but it folds back 0.3 N above the Hopf force at about 1 deg of steer and the
+    # branch then runs down in force and mean speed, unstable, like the held-speed one: the
+    # straight run below the crossing is still stable only for small disturbances
+    _model, hp, _branch, _point = mp3_wobble
+    tp = throttle_point(hp)
+    assert tp.hopf.verdict == 'supercritical' and hp.hopf.verdict == 'subcritical'
+    branch = cycle_branch(tp, (hp.speed - 5, hp.speed + 5), n_points=10, n_elements=20,
+                          ds_max=3.0)
+    assert len(branch.folds) == 1
+    fold = branch.folds[0]
+    # measured: 704.40 N (0.30 N above the Hopf force 704.10 N), 0.99 deg, 44.60 m/s mean
+    assert 0 < fold.a - tp.a0 < 1.0
+    steer = math.degrees(branch.col.amplitude(fold.v, tp.dae.index('delta')))
+    assert 0.5 < steer < 1.5
+    assert branch.points[0].stable and not branch.points[-1].stable
+    assert branch.points[-1].a < tp.a0 and branch.speed(branch.points[-1]) < hp.speed

@@ -163,3 +163,25 @@ def test_limit_cycles_command_writes_csv_json_figure(tmp_path, monkeypatch):
     assert summary['hopf'][0]['verdict'] == 'subcritical'
     assert (out / 'limit_cycles.png').stat().st_size > 5000
     assert (out / 'limit_cycles_folds.csv').read_text().startswith('vehicle,model,mode,')
+
+
+def test_limit_cycles_command_at_a_throttle(tmp_path, monkeypatch):
+    monkeypatch.setenv('MP3_STABILITY_NO_COMPILE', '1')
+    out = tmp_path / 'cycles'
+    code, _out, err = _cli(['limit-cycles', 'mp3', '--mode', 'wobble', '--drive', 'throttle',
+                            '--speeds', '40:47', '--points', '4', '--out', str(out)])
+    assert code == 0, err
+    import csv
+    import json
+    with open(out / 'limit_cycles.csv') as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 4 and all(r['drive'] == 'throttle' for r in rows)
+    # the throttle branch starts supercritical (it folds back later, at about 1 deg)
+    assert all(r['stable'] == 'True' for r in rows)
+    forces = [float(r['drive_force_mean_n']) for r in rows]
+    assert all(704.0 < f < 705.0 for f in forces) and forces == sorted(forces)
+    assert all(abs(float(r['speed_mps']) - MP3_WOBBLE) < 0.05 for r in rows)
+    summary = json.loads((out / 'limit_cycles.json').read_text())
+    assert summary['drive'] == 'throttle'
+    assert summary['hopf'][0]['verdict'] == 'subcritical'
+    assert summary['hopf'][0]['verdict_throttle'] == 'supercritical'

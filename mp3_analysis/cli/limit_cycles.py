@@ -30,8 +30,8 @@ from mp3_sim.errors import InputError
 from mp3_sim.model import Model
 
 FIELDS = ['vehicle', 'model', 'mode', 'drive', 'hopf_speed_mps', 'speed_mps', 'period_s',
-          'freq_hz', 'steer_amp_deg', 'roll_amp_deg', 'floquet_max_abs', 'floquet_leading', 'stable',
-          'fold', 'drive_force_mean_n', 'newton_iterations', 'residual']
+          'freq_hz', 'steer_amp_deg', 'roll_amp_deg', 'floquet_max_abs', 'floquet_leading',
+          'stable', 'fold', 'drive_force_mean_n', 'newton_iterations', 'residual']
 FOLD_FIELDS = ['vehicle', 'model', 'mode', 'drive', 'hopf_speed_mps', 'fold_speed_mps',
                'fold_drive_force_n']
 

@@ -163,7 +163,7 @@ def _turns(points: list[OrbitPoint]) -> list[int]:
 
 def _vertex(points: list[OrbitPoint], k: int,
             metric: np.ndarray) -> tuple[float, np.ndarray]:
-    """(a, v) at the vertex of the parabola a(s) through points k - 1, k, k + 1.
+    """Return (a, v) at the vertex of the parabola a(s) through points k - 1, k, k + 1.
 
     v: the unknowns interpolated on the same parabola in s (for outputs at the fold).
     """

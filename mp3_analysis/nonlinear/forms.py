@@ -53,7 +53,8 @@ class ReducedForms:
         n, m = self.n, self.m
         xi = ca.SX.sym('xi', n + 1 + m)
         d1, d2, d3 = (ca.SX.sym(f'd{k}', n + 1 + m) for k in (1, 2, 3))
-        f, h = phi(xi[:n], xi[n + 1:], xi[n], *[ca.DM(cast(Any, np.asarray(c, float))) for c in consts])
+        values = [ca.DM(cast(Any, np.asarray(c, float))) for c in consts]
+        f, h = phi(xi[:n], xi[n + 1:], xi[n], *values)
         # the parameter's own equation a' = 0 keeps the extended field square
         field = ca.vertcat(f, ca.SX(1, 1), h)
         first = ca.jtimes(field, xi, d1)

@@ -52,7 +52,7 @@ def _wobble_beyond(st: Any, name: str, top: float) -> tuple[EigenSweep, Found, l
 
 
 def _throttle_cells(hp: HopfPoint, variant: str) -> Row:
-    """The throttle system's l1 and verdict (simplified models: the full ones' forms cost)."""
+    """Return the throttle l1 and verdict (simplified models: the full ones' forms cost)."""
     if variant != 'simplified':
         return {'l1_throttle': '', 'verdict_throttle': ''}
     return throttle_row(hp)

@@ -80,11 +80,11 @@ class ThrottleDAE:
         return np.asarray(y, float).copy()
 
     def reduced_state(self, x: np.ndarray) -> np.ndarray:
-        """The DAE's y of a model state (nx,): the state itself."""
+        """Return the DAE's y of a model state (nx,): the state itself."""
         return np.asarray(x, float)
 
     def pointwise(self, k: int, model: Model | None = None) -> PointwiseFn:
-        """Evaluator of f, h and derivatives at k points from the Model's mapped functions.
+        """Return an evaluator of f, h and derivatives at k points (the Model's functions).
 
         The layout of :func:`.collocation.pointwise_from_phi`; ``model``: a (compiled) Model
         of the same vehicle for speed (default: this DAE's).
@@ -132,7 +132,7 @@ _THROTTLE: 'weakref.WeakKeyDictionary[VehicleDAE, ThrottleDAE]' = weakref.WeakKe
 
 
 def throttle_dae(held: VehicleDAE) -> ThrottleDAE:
-    """The ThrottleDAE of the held DAE's model (one per held DAE: its forms are reused)."""
+    """Return the ThrottleDAE of the held DAE's model (one per held DAE: forms reused)."""
     cached = _THROTTLE.get(held)
     if cached is None:
         cached = _THROTTLE[held] = ThrottleDAE(held.model, held.steering_torque)
@@ -140,7 +140,7 @@ def throttle_dae(held: VehicleDAE) -> ThrottleDAE:
 
 
 def throttle_point(hp: HopfPoint) -> HopfPoint:
-    """The Hopf point ``hp`` (speed held) seen at a constant drive force, speed free.
+    """Return the Hopf point ``hp`` (speed held) at a constant drive force, speed free.
 
     Straight running only (in a turn u couples to the lateral motion at linear order and
     the crossing moves). The steady state is the same; l1, dmu/da (1/s per N) and the
@@ -183,7 +183,7 @@ THROTTLE_FIELDS = ['drive_force_n', 'l1_throttle', 'verdict_throttle', 'dre_dfor
 
 
 def throttle_row(hp: HopfPoint) -> dict[str, float | str]:
-    """The throttle system's Hopf data at the crossing ``hp`` (straight running).
+    """Return the throttle system's Hopf data at the crossing ``hp`` (straight running).
 
     ``drive_force_n`` (N) at the crossing, ``l1_throttle`` and its verdict, ``dre_dforce``
     (d Re lambda / d drive force, 1/s per N), the side (in drive force) of the cycle and the

@@ -75,7 +75,7 @@ def drive_force(branch: CycleBranch, point: OrbitPoint) -> Callable[[float], flo
 
 def _held_inputs(branch: CycleBranch, point: OrbitPoint,
                  dt: float) -> Callable[[float], tuple[float, float]]:
-    """Inputs (steering torque, drive force) of t along a held cycle: its own drive force."""
+    """Return the inputs (steering torque, drive force) of t along a held cycle."""
     force = drive_force(branch, point)
 
     def value(t: float) -> tuple[float, float]:
@@ -134,7 +134,7 @@ def mean_drive_force(branch: CycleBranch, point: OrbitPoint) -> float:
 
 
 def steady_state(model: Model, branch: CycleBranch, point: OrbitPoint) -> TrimResult:
-    """The straight-running steady state beside a cycle: at its speed, or its drive force."""
+    """Return the straight-running steady state at a cycle's speed, or its drive force."""
     if branch.hopf.dae.kind == 'throttle':
         return straight_at_force(model, point.a, branch.hopf.speed)
     return straight(model, point.a)

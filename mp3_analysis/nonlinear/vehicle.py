@@ -110,7 +110,7 @@ class VehicleDAE:
         return np.insert(np.asarray(y, float), self.iu, a)
 
     def reduced_state(self, x: np.ndarray) -> np.ndarray:
-        """The DAE's y of a model state (nx,): the state without u."""
+        """Return the DAE's y of a model state (nx,): the state without u."""
         return np.delete(np.asarray(x, float), self.iu)
 
     def speed(self, col: Collocation, v: np.ndarray) -> float:
