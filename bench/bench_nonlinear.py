@@ -13,6 +13,7 @@ import math
 
 from bench.harness import measure, report
 from mp3_analysis.nonlinear.cycles import cycle_branch
+from mp3_analysis.nonlinear.throttle import throttle_point
 from mp3_analysis.nonlinear.vehicle import hopf_point
 from mp3_sim.codegen import compiler
 from mp3_sim.model import Model
@@ -50,3 +51,13 @@ def run(args):
         br = last[0]
         report(f'mp3 simplified wobble branch, {points} cycles ({label})', med, spread,
                extra=f'{len(br.points)} cycles down to {br.points[-1].a:.1f} m/s')
+    # the same wobble at a constant drive force (speed free, the simulator's system): one
+    # more state and the drive force as the parameter; its forms are built outside the timing
+    tp = throttle_point(hp)
+    med, spread, _ = measure(lambda: keep(cycle_branch(
+        tp, (WOBBLE - 25, WOBBLE + 10), n_points=5, fast_model=fast, ds_max=1.0)),
+        repeat=1, min_time=0.0)
+    br = last[0]
+    report('mp3 simplified wobble branch at a throttle, 5 cycles '
+           f"({'compiled model functions' if fast is not None else 'VM'})", med, spread,
+           extra=f'{len(br.points)} cycles, mean speed down to {br.speed(br.points[-1]):.2f} m/s')
