@@ -192,7 +192,7 @@ def test_mp3_wobble_at_a_throttle_folds_back_at_once(mp3_wobble):
     # is born, but it folds back 0.3 N above the Hopf force at about 1 deg of steer and the
     # branch then runs down in force and mean speed, unstable, like the held-speed one: the
     # straight run below the crossing is still stable only for small disturbances
-    _model, hp, _branch, _point = mp3_wobble
+    model, hp, _branch, _point = mp3_wobble
     tp = throttle_point(hp)
     assert tp.hopf.verdict == 'supercritical' and hp.hopf.verdict == 'subcritical'
     branch = cycle_branch(tp, (hp.speed - 5, hp.speed + 5), n_points=10, n_elements=20,
@@ -205,3 +205,5 @@ def test_mp3_wobble_at_a_throttle_folds_back_at_once(mp3_wobble):
     assert 0.5 < steer < 1.5
     assert branch.points[0].stable and not branch.points[-1].stable
     assert branch.points[-1].a < tp.a0 and branch.speed(branch.points[-1]) < hp.speed
+    # and the simulator at that constant force agrees with the cycle after one period
+    assert td.return_check(model, branch, branch.points[-1], compiled=True) < 1e-5
