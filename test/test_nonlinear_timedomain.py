@@ -6,14 +6,20 @@
   returns to it after one period; at the same speed (steady state linearly stable) a kick of
   0.7 times the cycle decays and one of 1.3 times grows.
 * sport_2004 weave (supercritical at 44.46 m/s): a stable cycle above the crossing (speed
-  held). A start on it returns after one period. That starts at half and 1.5 times the cycle
-  end on it is NOT shown: in the simulator, whose speed is free, they do not (strict xfail
-  below, reported as open in issue 20).
+  held). A start on it returns after one period. The simulator's speed is free (constant
+  drive force), so attraction is checked on the throttle system's cycles
+  (:mod:`mp3_analysis.nonlinear.throttle`), which are the simulator's: the cycle at 403 N
+  attracts starts at 0.8 and 1.2 times it as its multipliers say. The held cycle at 46.5 m/s
+  is not a cycle at its own mean drive force (426 N): there the throttle cycle runs 1.5 m/s
+  slower with 1.8x the steer, and a start on the held cycle leaves it.
+* mp3 wobble at a throttle: supercritical (l1 < 0), but the branch folds back 0.3 N above the
+  Hopf force at about 1 deg; the throttle cycle returns after one period.
+* The l1 law near the Hopf point, up to the constant offset a non-smooth |x| x term gives.
 
 Tolerances: the return check's deviation is measured in units of each state's amplitude on the
 cycle (floored at 1e-3 of the largest); RK4 at <= 0.5 ms with the cycle's drive force sampled
 at mid-step gives 2e-4 (sport_2004 at 46.5 m/s, measured; 2.4e-5 at a quarter of the step),
-1e-3 allowed.
+1e-3 allowed; at a constant drive force (throttle cycles) 1.3e-6 measured, 1e-5 allowed.
 """
 
 import math

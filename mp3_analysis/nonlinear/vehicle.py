@@ -5,12 +5,13 @@
 **How the forward speed is held: a speed constraint.** The forward speed u of the rear contact
 (body frame) is held at the parameter a, and the drive force becomes an algebraic variable
 that keeps ``u' = 0`` (an ideal cruise control). So the bifurcation parameter is the speed
-itself, exactly as in the linear sweeps, and an oscillation cannot slow the vehicle down
-(under a constant drive force it would, through the tyres' longitudinal slip and the drag,
-and the cycle's "speed" would drift along the branch). In straight running the out-of-plane
-modes decouple from u at linear order (mirror symmetry), so the pairs and their crossing
-speeds are those of :class:`~mp3_analysis.modes.sweep.EigenSweep`; the constraint only acts
-through the nonlinear terms.
+itself, exactly as in the linear sweeps, and an oscillation cannot slow the vehicle down.
+Under a constant drive force it would, through the tyres' longitudinal slip and the drag:
+that system, the simulator's and a fixed-throttle rider's, is :mod:`.throttle`, and its Hopf
+character and cycles can differ (docs/numerics.md, "Speed held or free"). In straight
+running the out-of-plane modes decouple from u at linear order (mirror symmetry), so the
+pairs and their crossing speeds are those of :class:`~mp3_analysis.modes.sweep.EigenSweep`;
+the constraint only acts through the nonlinear terms.
 
 DAE (``phi(y, w, a) -> (f, h)``, :mod:`.forms`): y = the model state without u (x, y, psi and
 the spin angles are ignorable and not in the state anyway), w = (rigid-contact loads z (N),
