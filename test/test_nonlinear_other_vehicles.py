@@ -1,12 +1,15 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""hopf + limit-cycles + the time-domain checks on a vehicle the tools were not tuned on.
+"""hopf + limit-cycles + the time-domain checks on vehicles the tools were not tuned on.
 
 scooter_2w (simplified), wobble at 55.83 m/s (6.94 Hz): subcritical with the speed held and at
 a constant drive force (speed free, :mod:`mp3_analysis.nonlinear.throttle`). The throttle
 branch, the system the simulator integrates, is checked there: a start on a cycle returns
 after one period; the cycle is unstable (leading multiplier 1.039 at 54.9 m/s), and at the
 same constant force a kick of 0.7 times it decays while one of 1.3 times grows.
+
+mp3 full model (28 states), wobble at 51.21 m/s: subcritical held and at a throttle; the first
+held cycles below the crossing are unstable and a start on one returns after one period.
 """
 
 import math
@@ -66,3 +69,18 @@ def test_scooter_wobble_kicks_beside_the_unstable_cycle(scooter_wobble):
     assert small.steer_amp_deg < 0.75 * small.start_steer_amp_deg, runs
     assert large.status != 'completed' or large.steer_amp_deg > 1.5 * large.start_steer_amp_deg, \
         runs
+
+
+def test_mp3_full_model_wobble_end_to_end():
+    model = Model(load_vehicle('mp3'), 'full', compiled=False)
+    hp = hopf_point(model, sweep(model, [51.208])[0], omega_guess=2 * math.pi * 7.23)
+    # measured: 51.2085 m/s, l1 2.9e-3 held and 2.3e-3 at a throttle
+    assert hp.speed == pytest.approx(51.2085, abs=2e-3) and abs(hp.hopf.re_lambda) < 1e-9
+    assert hp.hopf.verdict == 'subcritical'
+    assert throttle_point(hp).hopf.verdict == 'subcritical'
+    branch = cycle_branch(hp, (hp.speed - 5, hp.speed + 5), n_points=4, n_elements=20,
+                          ds_max=1.0)
+    assert len(branch.points) == 4
+    assert all(p.a < hp.speed and not p.stable for p in branch.points)
+    # measured 5.3e-5 with the cycle's own (interpolated) drive force
+    assert td.return_check(model, branch, branch.points[-1], compiled=True) < 1e-3
