@@ -10,10 +10,12 @@ speed held; in straight running also at a constant drive force, speed free (the 
 system: its l1 can differ in sign, docs/numerics.md).
 """
 
+import argparse
 import math
 import sys
 
 from mp3_analysis.cli.common import (
+    SubParsers,
     add_vehicle_args,
     load_model,
     parse_radius,
@@ -32,7 +34,7 @@ FIELDS = ['vehicle', 'model', 'radius_m', 'mode', 'branch', 'direction', 'sweep_
           'roll_phase_deg']
 
 
-def add_parser(sub):
+def add_parser(sub: SubParsers) -> argparse.ArgumentParser:
     """Add the `hopf` parser."""
     p = sub.add_parser('hopf', help='Hopf character (first Lyapunov coefficient) of every '
                                     'complex-pair crossing: supercritical or subcritical')
@@ -41,7 +43,7 @@ def add_parser(sub):
     return p
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     """Print one row per complex-pair crossing; exit 2 when the speeds hold none."""
     speeds = parse_speeds(args.speeds)
     radius = parse_radius(args.radius)
