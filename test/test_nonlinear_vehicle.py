@@ -118,16 +118,28 @@ def test_hopf_command_prints_the_wobble_row():
      "use 'a:b'"),
     (['limit-cycles', 'mp3', '--mode', 'wobble', '--speeds', '2:20', '--out', 'x'],
      'no wobble crossing'),
+    (['hopf', 'mp3', '--speeds', '50:40:1'], "speed spec '50:40:1'"),
+    (['hopf', 'mp3', '--speeds', 'nan,40'], 'finite'),
+    (['limit-cycles', 'mp3', '--mode', 'weave', '--speeds', '40:47', '--out', 'x'],
+     'no weave crossing'),
+    (['limit-cycles', 'mp3', '--mode', 'wobble', '--drive', 'gas', '--out', 'x'],
+     'invalid choice'),
+    (['limit-cycles', 'mp3', '--mode', 'wobble', '--points', '2', '--out', 'x'],
+     'between 3 and 1000'),
+    (['limit-cycles', 'mp3', '--mode', 'wobble', '--speeds', '40:inf', '--out', 'x'],
+     'need 0 < a < b'),
 ])
 def test_bad_input_is_one_line_and_exit_2(argv, words, tmp_path):
     argv = [str(tmp_path / a) if a == 'x' else a for a in argv]
-    try:
-        code, _out, err = _cli(argv)
-    except SystemExit as exc:                      # argparse's usage errors
-        code, err = exc.code, ''
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        try:
+            code = main(argv)
+        except SystemExit as exc:                  # argparse's usage errors
+            code = exc.code
     assert code == 2
-    if err:
-        assert len(err.strip().splitlines()) == 1 and words in err
+    assert len(err.getvalue().strip().splitlines()) == 1 and words in err.getvalue()
+    assert out.getvalue() == ''
     assert not any(tmp_path.iterdir())             # nothing written
 
 
@@ -151,3 +163,25 @@ def test_limit_cycles_command_writes_csv_json_figure(tmp_path, monkeypatch):
     assert summary['hopf'][0]['verdict'] == 'subcritical'
     assert (out / 'limit_cycles.png').stat().st_size > 5000
     assert (out / 'limit_cycles_folds.csv').read_text().startswith('vehicle,model,mode,')
+
+
+def test_limit_cycles_command_at_a_throttle(tmp_path, monkeypatch):
+    monkeypatch.setenv('MP3_STABILITY_NO_COMPILE', '1')
+    out = tmp_path / 'cycles'
+    code, _out, err = _cli(['limit-cycles', 'mp3', '--mode', 'wobble', '--drive', 'throttle',
+                            '--speeds', '40:47', '--points', '4', '--out', str(out)])
+    assert code == 0, err
+    import csv
+    import json
+    with open(out / 'limit_cycles.csv') as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 4 and all(r['drive'] == 'throttle' for r in rows)
+    # the throttle branch starts supercritical (it folds back later, at about 1 deg)
+    assert all(r['stable'] == 'True' for r in rows)
+    forces = [float(r['drive_force_mean_n']) for r in rows]
+    assert all(704.0 < f < 705.0 for f in forces) and forces == sorted(forces)
+    assert all(abs(float(r['speed_mps']) - MP3_WOBBLE) < 0.05 for r in rows)
+    summary = json.loads((out / 'limit_cycles.json').read_text())
+    assert summary['drive'] == 'throttle'
+    assert summary['hopf'][0]['verdict'] == 'subcritical'
+    assert summary['hopf'][0]['verdict_throttle'] == 'supercritical'

@@ -33,6 +33,7 @@ TYPED_MODULES = (
     'mp3_analysis/driver_method.py',
     'mp3_analysis/__init__.py', 'mp3_analysis/__main__.py', 'mp3_analysis/cli',
     'mp3_analysis/study', 'mp3_analysis/sensitivity',
+    'mp3_analysis/nonlinear',
 )
 
 

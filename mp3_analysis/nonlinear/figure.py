@@ -1,6 +1,6 @@
 # Copyright 2026 mp3_stability contributors
 # SPDX-License-Identifier: Apache-2.0
-"""The bifurcation diagram of cycle branches: amplitude against speed.
+"""The bifurcation diagram of cycle branches: amplitude against speed (mean, at a throttle).
 
 Steer and roll amplitude of each cycle (solid: stable, dashed: unstable), folds marked, the
 l1 law near the Hopf point (dotted), and the steady state at amplitude 0 (solid where all its
@@ -8,22 +8,31 @@ roots are stable, dashed where one is not), from the linear sweep.
 """
 
 import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
-def steady_stability(sweep):
+    from mp3_analysis.modes.sweep import EigenSweep
+    from mp3_analysis.nonlinear.cycles import CycleBranch
+
+
+def steady_stability(sweep: 'EigenSweep') -> tuple[np.ndarray, np.ndarray]:
     """(speeds (k,), stable (k,) bool): every physical root of the steady state stable."""
-    worst = {}
+    worst: dict[float, float] = {}
     for r in sweep.rows():
         worst[r['speed_mps']] = max(worst.get(r['speed_mps'], -math.inf), r['re'])
     speeds = np.array(sorted(worst))
     return speeds, np.array([worst[v] < 0 for v in speeds])
 
 
-def _runs(mask):
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
     """Index runs [(start, stop)] of equal values of a bool array, overlapping by one."""
-    out, start = [], 0
+    out: list[tuple[int, int]] = []
+    start = 0
     for k in range(1, len(mask) + 1):
         if k == len(mask) or mask[k] != mask[start]:
             out.append((start, min(k + 1, len(mask))))
@@ -31,7 +40,8 @@ def _runs(mask):
     return out
 
 
-def bifurcation_figure(branches, steady, title):
+def bifurcation_figure(branches: Sequence['CycleBranch'],
+                       steady: tuple[np.ndarray, np.ndarray], title: str) -> 'Figure':
     """Figure with steer and roll amplitude (deg) against speed; returns the matplotlib Figure.
 
     ``branches``: [:class:`.cycles.CycleBranch`]; ``steady``: :func:`steady_stability`.
@@ -46,13 +56,15 @@ def bifurcation_figure(branches, steady, title):
             ax.plot(speeds[i:j], np.zeros(j - i), '-' if stable[i] else '--', color='k',
                     lw=1.5)
         for b in branches:
-            v = np.array([p.a for p in b.points])
+            v = np.array([b.speed(p) for p in b.points])
             amp = np.degrees([b.amplitude(p, name) for p in b.points])
             ok = np.array([p.stable for p in b.points])
             for i, j in _runs(ok):
                 ax.plot(v[i:j], amp[i:j], '-' if ok[i] else '--', color='tab:red', lw=1.8)
             for f in b.folds:
-                ax.axvline(f.a, color='tab:orange', lw=0.8, ls=':')
+                ax.axvline(b.fold_speed(f), color='tab:orange', lw=0.8, ls=':')
+            if b.hopf.dae.kind != 'cruise':
+                continue            # the law is in drive force: no line against speed
             h = b.hopf.hopf
             k = b.hopf.dae.index(name)
             dv = np.linspace(0, max(abs(v - b.hopf.speed).max(), 1e-6), 50)
