@@ -31,13 +31,19 @@ def parse_speeds(spec: object) -> list[float]:
             if len(parts) != 3:
                 raise ValueError
             a, b, step = parts
-            if step <= 0 or b < a:
-                raise InputError(f'speed spec {spec!r}: need a <= b and step > 0')
-            vals = list(np.arange(a, b + 0.5 * step, step))
         else:
             vals = [float(p) for p in text.split(',') if p.strip()]
     except ValueError:
         raise InputError(f"speed spec {spec!r}: use 'a:b:step' or a comma list of m/s") from None
+    if ':' in text:
+        # checked outside the try: an InputError is a ValueError and would be swallowed there
+        if not all(math.isfinite(x) for x in (a, b, step)):
+            raise InputError(f'speed spec {spec!r}: speeds must be finite and > 0 m/s')
+        if step <= 0 or b < a:
+            raise InputError(f'speed spec {spec!r}: need a <= b and step > 0')
+        if (b - a) / step > 100000:
+            raise InputError(f'speed spec {spec!r}: more than 100000 speeds')
+        vals = list(np.arange(a, b + 0.5 * step, step))
     if not vals or any(not math.isfinite(v) or v <= 0 for v in vals):
         raise InputError(f'speed spec {spec!r}: speeds must be finite and > 0 m/s')
     if len(vals) > 100000:
