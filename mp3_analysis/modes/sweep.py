@@ -84,12 +84,19 @@ class EigenSweep:
 
     def __init__(self, model: Model, speeds: Sequence[float] | NDArray[np.float64],
                  radius: float = math.inf, progress: Callable[..., object] | None = None,
-                 refine: bool = True) -> None:
-        """Run the sweep (SI units; radius inf = straight running)."""
+                 refine: bool = True, trims: Sequence[Any] | None = None) -> None:
+        """Run the sweep (SI units; radius inf = straight running).
+
+        ``trims``: the steady states at the sorted unique ``speeds``, when the caller has
+        them already (:func:`steady_states` of the same model and radius); else computed.
+        """
         self.model = model
         self.speeds = np.unique(np.asarray([float(s) for s in speeds]))
         self.radius = radius
-        self.trims = steady_states(model, self.speeds, radius, progress=progress)
+        if trims is not None and [float(t.speed) for t in trims] != self.speeds.tolist():
+            raise ValueError('trims: one steady state per sorted unique speed')
+        self.trims = list(trims) if trims is not None else \
+            steady_states(model, self.speeds, radius, progress=progress)
         self._stop_where_no_steady_state()
         self._grid = {float(t.speed): t for t in self.trims}
         self.basis = modal.ModeBasis(model)

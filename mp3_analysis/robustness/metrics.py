@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mp3_analysis.modes.sweep import EigenSweep, steady_states
 from mp3_analysis.study import claims as study_claims
 from mp3_analysis.study.sweeps import STRAIGHT_TOP, Study, turn_speed_limit
 from mp3_sim.model import Model
@@ -60,6 +61,15 @@ CLAIMS = (
 )
 
 
+#: Numbers behind a verdict that exist in every sample where the verdict's own number may be
+#: absent: C2's destabilising speed is absent where the weave stays stable up to the grid's
+#: top, so its Sobol indices would be too; this margin always exists.
+EXTRA_VALUES = {
+    'value_C2_re50': 'real part of the scooter_2w weave at the straight speed nearest 50 m/s '
+                     '(1/s; C2 needs > 0: unstable by 50 m/s)',
+}
+
+
 @dataclass(frozen=True)
 class Grid:
     """Speed grid of every sweep: straight speeds (m/s) and the number of turn speeds."""
@@ -94,7 +104,9 @@ def claim_columns(vehicles):
     """
     if not all(v in vehicles for v in CLAIM_VEHICLES):
         return []
-    return [f'{p}_{cid}' for cid, _c, _u in CLAIMS for p in ('holds', 'value')]
+    cols = [f'{p}_{cid}' for cid, _c, _u in CLAIMS for p in ('holds', 'value')]
+    at = cols.index('value_C2') + 1
+    return cols[:at] + list(EXTRA_VALUES) + cols[at:]
 
 
 class _SampleStudy(Study):
@@ -108,6 +120,7 @@ class _SampleStudy(Study):
         self.grid = grid
         self.compiled = compiled
         self.turn_tops = {}         # radius -> highest speed of cut turn sweeps (m/s)
+        self._trims = {}            # (name, variant, radius, overrides) -> turn steady states
 
     def model(self, name, variant, overrides=None):
         # the sample's values first, so a '2x' of the same key scales the sampled value
@@ -131,19 +144,56 @@ class _SampleStudy(Study):
         TURN_TAIL of the grid's top speed then do not converge. Every sweep at that radius is
         redone on the speeds below the first of them (both vehicles: the comparisons stay
         paired) and the cut is recorded (``v_top_<where>_<vehicle>``).
+
+        The steady states come first and stop at the first one that does not converge, so
+        the cut is known before any eigenvalue is tracked (tracking roots through trims that
+        did not converge cost most of a sample before); a sweep redone on fewer speeds reuses
+        the steady states it has (they are computed in speed order from the same start).
         """
-        sweep = super().eigen(name, variant, radius, overrides)
         if math.isinf(radius):
-            return sweep
-        bad = [k for k, t in enumerate(sweep.trims) if not t.converged]
-        speeds = sweep.speeds
+            return super().eigen(name, variant, radius, overrides)
+        key = ('eigen', name, variant, radius, tuple(overrides or ()))
+        if key in self.results:
+            return self.results[key]
+        speeds = self.speeds(radius, name)
+        trims = self._turn_trims(name, variant, radius, overrides, speeds)
+        if len(trims) == len(speeds):
+            model = self.model(name, variant, overrides)
+            self.results[key] = EigenSweep(model, speeds, radius, trims=trims)
+            return self.results[key]
         full_top = self.grid.speeds(radius, self.gravity(name))[-1]
-        if bad and bad[0] >= 3 and speeds[bad[0]] >= TURN_TAIL * full_top:
-            self.turn_tops[radius] = float(speeds[bad[0] - 1])
-            for key in [k for k in self.results if k[0] == 'eigen' and k[3] == radius]:
-                del self.results[key]
+        bad = len(trims) - 1            # the first steady state that did not converge
+        if bad >= 3 and speeds[bad] >= TURN_TAIL * full_top:
+            self.turn_tops[radius] = float(speeds[bad - 1])
+            for old in [k for k in self.results if k[0] == 'eigen' and k[3] == radius]:
+                del self.results[old]
             return self.eigen(name, variant, radius, overrides)
-        return sweep
+        # a steady state lost below the tail: the sweep as it is (the sample fails on it)
+        return super().eigen(name, variant, radius, overrides)
+
+    def _turn_trims(self, name, variant, radius, overrides, speeds):
+        """Steady states on ``speeds`` up to and with the first one that did not converge."""
+        key = (name, variant, radius, tuple(overrides or ()))
+        known = self._trims.get(key, [])
+        if len(known) >= len(speeds) and all(
+                t.speed == v for t, v in zip(known, speeds)):
+            return known[:len(speeds)]
+        found = []
+
+        def keep(trim):
+            found.append(trim)
+            if not trim.converged:
+                raise _TrimLost
+        try:
+            steady_states(self.model(name, variant, overrides), speeds, radius, progress=keep)
+        except _TrimLost:
+            pass
+        self._trims[key] = found
+        return found
+
+
+class _TrimLost(Exception):
+    """Raised from the steady-state sweep's progress hook: the rest of the sweep is not needed."""
 
 
 class SweepFailure(RuntimeError):
@@ -220,7 +270,17 @@ def _claims(st, variant):
         out[f'holds_{cid}'] = holds
         out[f'value_{cid}'] = None if value is None or not math.isfinite(value) \
             else float(value)
+    re50 = _weave_re_at(st, variant, 'scooter_2w', 50.0)
+    out['value_C2_re50'] = re50 if math.isfinite(re50) else None
     return out
+
+
+def _weave_re_at(st, variant, name, speed):
+    """Real part (1/s) of the weave at the straight grid speed nearest ``speed`` (nan if none)."""
+    v, z = st.series(name, variant, 'weave')
+    if v is None:
+        return math.nan
+    return float(z[int(np.argmin(np.abs(np.asarray(v) - speed)))].real)
 
 
 def _series(st, variant, name, mode, lo, hi, overrides=None):
@@ -242,21 +302,21 @@ def _change(st, variant, mode):
     lo, hi = study_claims.C1_RANGE
     a = _series(st, variant, 'mp3', mode, lo, hi)
     b = _series(st, variant, 'mp3', mode, lo, hi, study_claims.DAMPED)
-    return float(np.max(np.abs(a - b)))
+    return float(np.nanmax(np.abs(a - b)))
 
 
 def _freq_gap(st, variant, overrides=None):
     lo, hi = study_claims.ZETA_RANGE
     a = _series(st, variant, 'mp3', 'wobble', lo, hi, overrides)
     b = _series(st, variant, 'scooter_2w', 'wobble', lo, hi)
-    return float(np.mean(np.abs(a.imag - b.imag))) / (2 * math.pi)
+    return float(np.nanmean(np.abs(a.imag - b.imag))) / (2 * math.pi)
 
 
 def _c4(st, variant):
     v, _z = st.series('mp3', variant, 'wobble')
     a = _series(st, variant, 'mp3', 'wobble', 20.0, v[-1])
     b = _series(st, variant, 'scooter_2w', 'wobble', 20.0, v[-1])
-    return float(np.min(a.imag - b.imag)) / (2 * math.pi)
+    return float(np.nanmin(a.imag - b.imag)) / (2 * math.pi)
 
 
 def _c5(st, variant):
@@ -266,13 +326,14 @@ def _c5(st, variant):
 
 
 def _distance(st, variant, radius):
-    # the table prints this median to 2 decimals; the same median, unrounded
+    # the table prints this median to 2 decimals; the same median, unrounded, over the
+    # speeds where both vehicles have the mode (as the check: nan elsewhere)
     a, b = st.eigen('mp3', variant, radius), st.eigen('scooter_2w', variant, radius)
     dist = []
     for mode in MODES:
         sa, sb = a.mode_series(mode), b.mode_series(mode)
-        if sa is not None and sb is not None:
-            dist.extend(np.abs(sa - sb) / np.maximum(1.0, np.abs(sb)))
+        both = np.isfinite(sa) & np.isfinite(sb)     # where both vehicles have the mode
+        dist.extend(np.abs(sa - sb)[both] / np.maximum(1.0, np.abs(sb[both])))
     return float(np.median(dist)) if dist else None
 
 
@@ -285,8 +346,8 @@ _CHECKS = {
     'C9': lambda st, variant: study_claims.c_turns(st, variant, 100.0, False),
 }
 _VALUES = {
-    'C1': lambda st, variant: float(np.max(_series(st, variant, 'mp3', 'weave',
-                                                   *study_claims.C1_RANGE).real)),
+    'C1': lambda st, variant: float(np.nanmax(_series(st, variant, 'mp3', 'weave',
+                                                      *study_claims.C1_RANGE).real)),
     'C2': lambda st, variant: _first(st, 'scooter_2w', variant, 'weave'),
     'C3': lambda st, variant: _zeta(st, variant, 'mp3') - _zeta(st, variant, 'scooter_2w'),
     'C4': _c4,
