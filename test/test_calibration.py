@@ -83,3 +83,19 @@ def test_c2_held_only_by_naming_is_not_feasible():
     text = _feasible('C2', ['C2'], True, {}, result, crossing=(44.65, 0.0))
     assert text.startswith('no: the study check holds only by naming')
     assert _feasible('C2', ['C2'], True, {}, result, crossing=(41.0, 2.6)) == 'yes'
+
+
+def test_an_empty_range_is_one_line_and_exit_2(tmp_path, capsys, monkeypatch):
+    """A ranged key whose file range is empty (low = high) is refused before any sweep."""
+    from collections import namedtuple
+
+    from mp3_analysis.cli.parser import main
+    from mp3_sim.vehicle_params import Vehicle
+    pr = namedtuple('ParameterRange', 'key nominal low high unit source')
+    monkeypatch.setattr(Vehicle, 'parameter_ranges', lambda v: [
+        pr('steering.trail', 0.09, 0.09, 0.09, 'm', 'test')], raising=False)
+    out = tmp_path / 'c'
+    assert main(['calibrate', '--claims', 'C2', '--out', str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert 'steering.trail: empty range' in err and '\n' not in err, err
+    assert not out.exists()

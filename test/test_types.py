@@ -24,6 +24,8 @@ TYPED_MODULES = (
     'mp3_driver/rider_input.py',
     'mp3_analysis/modes', 'mp3_analysis/recording', 'mp3_analysis/validation',
     'mp3_analysis/driver_method.py',
+    'mp3_analysis/robustness',
+    'mp3_analysis/calibration',
 )
 
 

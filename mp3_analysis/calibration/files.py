@@ -13,10 +13,14 @@ path.
 
 import copy
 import os
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 import yaml
+from numpy.typing import ArrayLike
 
+from mp3_analysis.calibration.problem import Problem
 from mp3_sim.errors import InputError
 from mp3_sim.model import Model
 from mp3_sim.tyre import resolve_tyre_path
@@ -28,19 +32,19 @@ from mp3_sim.parameter_ranges import POINT_AXES, RATE_SCALE
 INERTIA = ('ixx', 'iyy', 'izz', 'ixz')
 
 
-def _leaf(tree, parts):
+def _leaf(tree: Any, parts: Sequence[str]) -> Any:
     node = tree
     for part in parts:
         node = node[part]
     return node
 
 
-def _note(leaf, text):
+def _note(leaf: Any, text: str) -> None:
     if isinstance(leaf, dict) and 'value' in leaf:
         leaf['source'] = f"{leaf.get('source', '')} | {text}".strip(' |')
 
 
-def _set(raw, key, value, why):
+def _set(raw: dict[str, Any], key: str, value: float, why: Callable[[float], str]) -> float:
     """Write ``value`` for dotted ``key`` into the raw YAML tree; return the old value."""
     parts = key.split('.')
     for cut in range(len(parts), 0, -1):
@@ -51,7 +55,8 @@ def _set(raw, key, value, why):
         rest = parts[cut:]
         holder = leaf['value'] if isinstance(leaf, dict) and 'value' in leaf else None
         if not rest and holder is not None and not isinstance(holder, (list, dict)):
-            old, leaf['value'] = holder, float(value)
+            old = float(holder)
+            leaf['value'] = float(value)
         elif len(rest) == 1 and rest[0] in POINT_AXES and isinstance(holder, list):
             i = POINT_AXES.index(rest[0])
             old, holder[i] = holder[i], float(value)
@@ -66,11 +71,12 @@ def _set(raw, key, value, why):
         else:
             continue
         _note(leaf, why(old))
-        return old
+        return float(old)
     raise InputError(f'calibrate: cannot write key {key} into the vehicle file')
 
 
-def write_files(problem, u, out_dir, reason):
+def write_files(problem: Problem, u: ArrayLike, out_dir: str, reason: str,
+                ) -> tuple[list[dict[str, Any]], dict[str, str]]:
     """Write ``<vehicle>_calibrated.yaml`` (and tyre copies) into ``out_dir``; return rows.
 
     Rows: vehicle, parameter, key, old, new, low, high, why (one per changed number).
@@ -80,14 +86,15 @@ def write_files(problem, u, out_dir, reason):
     changed = np.asarray(u) != problem.u0        # (solve_from resets noise to the nominal)
     raws = {n: yaml.safe_load(open(resolve_vehicle_path(n), encoding='utf-8'))
             for n in problem.base}
-    tyres, rows = {}, []
+    tyres: dict[tuple[str, str], Any] = {}
+    rows: list[dict[str, Any]] = []
     for j in np.flatnonzero(changed):
         p = problem.params[j]
         for veh, key, *base in p.targets:
             new = values[j] * base[0] if base else values[j]
             lo, hi = (p.low * base[0], p.high * base[0]) if base else (p.low, p.high)
 
-            def why(old, p=p, lo=lo, hi=hi):
+            def why(old: float, lo: float = lo, hi: float = hi) -> str:
                 return (f'calibrated (issue 19, mp3-stability calibrate): was {old:.6g}, '
                         f'range [{lo:.6g}, {hi:.6g}]; {reason}')
             target = raws[veh]
@@ -112,7 +119,7 @@ def write_files(problem, u, out_dir, reason):
             entry['value'] = path
         else:
             raws[veh][wheel]['tyre'] = path
-    paths = {}
+    paths: dict[str, str] = {}
     for veh, raw in raws.items():
         raw = copy.deepcopy(raw)
         raw['name'] = f'{veh}_calibrated'
@@ -123,7 +130,7 @@ def write_files(problem, u, out_dir, reason):
     return rows, paths
 
 
-def _check(problem, u, paths):
+def _check(problem: Problem, u: ArrayLike, paths: dict[str, str]) -> None:
     """Check that the written files load to the calibrated numbers (p to 1e-12 relative)."""
     for veh, path in paths.items():
         written = Model(load_vehicle(path), 'simplified', compiled=False).p

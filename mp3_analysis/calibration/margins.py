@@ -12,10 +12,17 @@ grid agrees.
 """
 
 import math
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_analysis.study import claims as study
+
+Speeds = NDArray[np.float64]
+#: (calibration model, mode) -> eigenvalue (im >= 0) per grid speed
+Series = Mapping[tuple[str, str], NDArray[np.complex128]]
+Margin = Callable[[Speeds, Series], float]
 
 MODELS = ('mp3', 'mp3_2x', 'scooter_2w')
 C1, ZETA = study.C1_RANGE, study.ZETA_RANGE
@@ -24,52 +31,53 @@ CONSTRAINED = ('C1', 'C2', 'C3', 'C4', 'C5', 'C6', 'C7')
 ALL_CLAIMS = CONSTRAINED + ('C8', 'C9')
 
 
-def _sel(speeds, lo, hi):
+def _sel(speeds: Speeds, lo: float, hi: float) -> NDArray[np.bool_]:
     return (speeds >= lo - 1e-9) & (speeds <= hi + 1e-9)
 
 
-def _zeta(z):
-    return -z.real / np.abs(z)
+def _zeta(z: NDArray[np.complex128]) -> NDArray[np.float64]:
+    out: NDArray[np.float64] = -z.real / np.abs(z)
+    return out
 
 
-def _at(speeds, z, v):
-    return z[int(np.argmin(np.abs(speeds - v)))]
+def _at(speeds: Speeds, z: NDArray[np.complex128], v: float) -> complex:
+    return complex(z[int(np.argmin(np.abs(speeds - v)))])
 
 
-def _c2_stable(v, s):
+def _c2_stable(v: Speeds, s: Series) -> float:
     return -_at(v, s[('scooter_2w', 'weave')], 30.0).real
 
 
-def _c2_unstable(v, s):
+def _c2_unstable(v: Speeds, s: Series) -> float:
     return _at(v, s[('scooter_2w', 'weave')], 50.0).real
 
 
-def _c3(v, s):
+def _c3(v: Speeds, s: Series) -> float:
     k = _sel(v, *ZETA)
     return float(np.mean(_zeta(s[('scooter_2w', 'wobble')][k]))
                  - np.mean(_zeta(s[('mp3', 'wobble')][k])))
 
 
-def _c4(v, s):
+def _c4(v: Speeds, s: Series) -> float:
     k = _sel(v, 20.0, v[-1])
     return float(np.min(s[('mp3', 'wobble')][k].imag - s[('scooter_2w', 'wobble')][k].imag)
                  / (2 * math.pi))
 
 
-def _c5(v, s):
+def _c5(v: Speeds, s: Series) -> float:
     k = _sel(v, *ZETA)
     z1, z2, zs = (float(np.mean(_zeta(s[(m, 'wobble')][k]))) for m in MODELS)
     return abs(z1 - zs) - abs(z2 - zs)
 
 
-def _c6(v, s):
+def _c6(v: Speeds, s: Series) -> float:
     k = _sel(v, *C1)
     change = {mode: float(np.max(np.abs(s[('mp3', mode)][k] - s[('mp3_2x', mode)][k])))
               for mode in ('weave', 'wobble')}
     return change['wobble'] - change['weave']
 
 
-def _c7(v, s):
+def _c7(v: Speeds, s: Series) -> float:
     k = _sel(v, *ZETA)
     gap = [float(np.mean(np.abs(s[(m, 'wobble')][k].imag - s[('scooter_2w', 'wobble')][k].imag)))
            / (2 * math.pi) for m in ('mp3', 'mp3_2x')]
@@ -77,7 +85,7 @@ def _c7(v, s):
 
 
 #: claim -> [(margin name, function(speeds, series), unit, buffer)]
-MARGINS = {
+MARGINS: dict[str, list[tuple[str, Margin, str, float]]] = {
     'C1': [('C1', lambda v, s: -float(np.max(s[('mp3', 'weave')][_sel(v, *C1)].real)),
             '1/s', 0.05)],
     'C2': [('C2.stable_at_30', _c2_stable, '1/s', 0.05),
@@ -90,7 +98,10 @@ MARGINS = {
 }
 
 
-def margin_partials(fn, speeds, series, keys):
+def margin_partials(fn: Margin, speeds: Speeds, series: Series,
+                    keys: Sequence[tuple[str, str]],
+                    ) -> tuple[float, dict[tuple[str, str], tuple[NDArray[np.float64],
+                                                                 NDArray[np.float64]]]]:
     """Value of margin ``fn`` and its partials d/d Re, d/d Im of every series element.
 
     The margin is an explicit, piecewise smooth formula of a few hundred numbers; its partials
@@ -98,7 +109,7 @@ def margin_partials(fn, speeds, series, keys):
     every max, min and |.|. Returns (value, {(model, mode): (d_re (n,), d_im (n,))}).
     """
     value = fn(speeds, series)
-    out = {}
+    out: dict[tuple[str, str], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
     for key in keys:
         z = series[key]
         d_re, d_im = np.zeros(z.size), np.zeros(z.size)

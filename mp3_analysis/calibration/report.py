@@ -4,14 +4,18 @@
 
 import json
 import os
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from markdown_it import MarkdownIt
 
 from mp3_analysis.calibration.margins import MARGINS
+from mp3_analysis.calibration.problem import Problem
 
 
-def weave_drivers(problem, gradients, top=10):
+def weave_drivers(problem: Problem, gradients: Mapping[str, np.ndarray],
+                  top: int = 10) -> list[tuple[str, float]]:
     """Return the ``top`` range-scaled effects on the scooter_2w weave real part at 50 m/s.
 
     From the exact gradient of the margin ``C2.unstable_at_50`` (= Re lambda_weave(50 m/s)):
@@ -24,7 +28,7 @@ def weave_drivers(problem, gradients, top=10):
     return [(problem.params[j].name, float(g[j])) for j in order]
 
 
-def _claim_lines(summary):
+def _claim_lines(summary: Mapping[str, Any]) -> list[str]:
     lines = ['| claim | margins at nominal | margins at the result | study check at the result '
              '| feasible within the ranges | binding bounds (first-order distance past them, '
              'range units) |', '|---|---|---|---|---|---|']
@@ -39,7 +43,8 @@ def _claim_lines(summary):
     return lines
 
 
-def write_report(out_dir, summary, changes, drivers):
+def write_report(out_dir: str, summary: dict[str, Any], changes: Sequence[Mapping[str, Any]],
+                 drivers: Sequence[tuple[str, float]]) -> str:
     """Write ``calibration.json``, ``report.md`` and ``report.html`` into ``out_dir``."""
     with open(os.path.join(out_dir, 'calibration.json'), 'w', encoding='utf-8') as fh:
         json.dump(summary | {'changes': changes, 'weave_drivers': drivers}, fh, indent=1)
@@ -74,7 +79,7 @@ def write_report(out_dir, summary, changes, drivers):
     return os.path.join(out_dir, 'report.md')
 
 
-def margin_text(values, claim):
+def margin_text(values: Mapping[str, float], claim: str) -> str:
     """'name value unit' for the margins of ``claim`` (>= 0 holds)."""
     return ', '.join(f'{name} {values[name]:+.3g} {unit}'
                      for name, _fn, unit, _b in MARGINS[claim] if name in values)

@@ -13,10 +13,14 @@ margin gradient points outward) and, to first order, how far past them (in range
 margin would reach zero: |margin| / |gradient over the binding variables|.
 """
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize
 
 from mp3_analysis.calibration.margins import MARGINS
+from mp3_analysis.calibration.problem import Problem
 from mp3_analysis.robustness import metrics
 from mp3_sim.codegen import compiler
 
@@ -30,16 +34,19 @@ SIGNIFICANT = 1e-3
 class _Cached:
     """One evaluation per point for SLSQP's separate objective/constraint calls."""
 
-    def __init__(self, problem):
-        self.problem, self.u, self.out = problem, None, None
+    def __init__(self, problem: Problem) -> None:
+        self.problem = problem
+        self.u: NDArray[np.float64] | None = None
+        self.out: Any = None
 
-    def __call__(self, u):
+    def __call__(self, u: ArrayLike) -> tuple[dict[str, float], dict[str, NDArray[np.float64]]]:
         if self.u is None or not np.array_equal(u, self.u):
             self.u, self.out = np.array(u, float), self.problem.evaluate(u)
-        return self.out
+        out: tuple[dict[str, float], dict[str, NDArray[np.float64]]] = self.out
+        return out
 
 
-def _constraints(problem, cached):
+def _constraints(problem: Problem, cached: _Cached) -> list[dict[str, Any]]:
     cons = []
     for cid in problem.claims:
         for name, _fn, _unit, buffer in MARGINS[cid]:
@@ -49,7 +56,7 @@ def _constraints(problem, cached):
     return cons
 
 
-def solve_from(problem, start, max_iter=30):
+def solve_from(problem: Problem, start: ArrayLike, max_iter: int = 30) -> dict[str, Any]:
     """SLSQP from ``start`` (normalised); return a dict with the point and its margins."""
     cached = _Cached(problem)
     res = minimize(lambda u: float(np.sum((u - problem.u0) ** 2)), np.asarray(start, float),
@@ -66,7 +73,7 @@ def solve_from(problem, start, max_iter=30):
             'distance': problem.distance(u)}
 
 
-def binding(problem, result):
+def binding(problem: Problem, result: dict[str, Any]) -> dict[str, dict[str, Any]]:
     """Per violated margin: the bounds that bind, and whether free directions remain.
 
     A variable binds when it sits at a bound and the margin's gradient there points out of
@@ -76,7 +83,7 @@ def binding(problem, result):
     would reach zero, to first order, |margin| / |gradient over the binding variables| range
     units past the bounds (``past_bounds``).
     """
-    out = {}
+    out: dict[str, dict[str, Any]] = {}
     u = result['u']
     at_low, at_high = u <= BOUND_TOL, u >= 1 - BOUND_TOL
     for name, value in result['margins'].items():
@@ -97,7 +104,8 @@ def binding(problem, result):
     return out
 
 
-def study_verdict(problem, u, variant='simplified'):
+def study_verdict(problem: Problem, u: ArrayLike, variant: str = 'simplified',
+                  ) -> tuple[dict[str, bool | None], dict[str, Any]]:
     """Return the study checks C1-C9 at ``u`` (its grid): {claim: holds or None}."""
     compiled = problem.compiled is True or (problem.compiled == 'auto'
                                             and compiler() is not None)
@@ -105,7 +113,7 @@ def study_verdict(problem, u, variant='simplified'):
     return {cid: found.get(f'holds_{cid}') for cid, _c, _n in metrics.CLAIMS}, found
 
 
-def starts(problem, count, seed):
+def starts(problem: Problem, count: int, seed: int) -> list[NDArray[np.float64]]:
     """Return the nominal, then ``count - 1`` uniform random points of the box (seeded)."""
     rng = np.random.default_rng(seed)
     return [problem.u0] + [rng.random(problem.u0.size) for _ in range(count - 1)]

@@ -14,10 +14,12 @@ and ``retries`` covers a task that raises (a sample's own failure never raises: 
 import logging
 import os
 import uuid
+from collections.abc import Callable, Sequence
+from typing import Any
 
 from distributed import Client, LocalCluster, as_completed
 
-from mp3_analysis.robustness.evaluate import metric_columns, run_sample
+from mp3_analysis.robustness.evaluate import Task, metric_columns, run_sample
 from mp3_sim.errors import InputError
 from mp3_sim.net import LOOPBACK_HOST, wide_bind_warning
 
@@ -26,8 +28,10 @@ DEFAULT_DASHBOARD = f'{LOOPBACK_HOST}:8787'
 log = logging.getLogger(__name__)
 
 
-def open_client(workers=None, scheduler=None, timeout=10.0, dashboard=DEFAULT_DASHBOARD,
-                host=LOOPBACK_HOST, warn=None):
+def open_client(workers: int | None = None, scheduler: str | None = None, timeout: float = 10.0,
+                dashboard: str = DEFAULT_DASHBOARD, host: str = LOOPBACK_HOST,
+                warn: Callable[[str], object] | None = None,
+                ) -> tuple[Client, LocalCluster | None]:
     """Return (client, cluster or None).
 
     Parameters
@@ -71,12 +75,13 @@ def open_client(workers=None, scheduler=None, timeout=10.0, dashboard=DEFAULT_DA
     return Client(cluster), cluster
 
 
-def worker_count(client):
+def worker_count(client: Client) -> int:
     """Return the number of workers the scheduler knows now."""
     return len(client.scheduler_info(n_workers=-1).get('workers', {}))
 
 
-def run_tasks(client, tasks, on_row, retries=2):
+def run_tasks(client: Client, tasks: Sequence[Task],
+              on_row: Callable[[dict[str, Any]], object], retries: int = 2) -> None:
     """Submit one task per sample and call ``on_row(row)`` as each completes.
 
     A task that Dask itself gives up on (it killed ``allowed-failures`` workers) becomes a
@@ -97,8 +102,8 @@ def run_tasks(client, tasks, on_row, retries=2):
         on_row(row)
 
 
-def _lost_row(task, exc):
-    row = {'sample': task.sample, **dict(zip(task.names, task.values))}
+def _lost_row(task: Task, exc: BaseException) -> dict[str, Any]:
+    row: dict[str, Any] = {'sample': task.sample, **dict(zip(task.names, task.values))}
     row.update(status='failed', error=f'{exc.__class__.__name__}: '
                + ' '.join(str(exc).split())[:400])
     row.update({c: None for c in metric_columns(list(task.overrides))})

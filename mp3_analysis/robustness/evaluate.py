@@ -9,9 +9,15 @@ here and becomes the row's reason: a study never has a silent gap. The function 
 retried or re-run task gives the same row.
 """
 
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
 
 from mp3_analysis.robustness import metrics
+from mp3_analysis.robustness.space import Parameter
 from mp3_analysis.robustness.space import overrides as sample_overrides
 
 
@@ -20,15 +26,17 @@ class Task:
     """Everything a worker needs for one sample (picklable; parameters by column)."""
 
     sample: int
-    names: tuple            # parameter column names
-    values: tuple           # their values (SI units)
-    overrides: dict         # vehicle -> {key: value}
+    names: tuple[str, ...]                  # parameter column names
+    values: tuple[float, ...]               # their values (SI units)
+    overrides: dict[str, dict[str, float]]  # vehicle -> {key: value}
     variant: str = 'simplified'
     grid: metrics.Grid = field(default_factory=metrics.Grid)
     compiled: bool = False  # compiled libraries from the cache (see metrics.evaluate)
 
 
-def make_tasks(params, matrix, vehicles, variant, grid, indices, compiled=False):
+def make_tasks(params: Sequence[Parameter], matrix: NDArray[np.float64], vehicles: Sequence[str],
+               variant: str, grid: metrics.Grid, indices: Iterable[int],
+               compiled: bool = False) -> list[Task]:
     """Tasks for the rows ``indices`` of the sample matrix."""
     names = tuple(p.name for p in params)
     return [Task(int(i), names, tuple(float(x) for x in matrix[i]),
@@ -36,12 +44,12 @@ def make_tasks(params, matrix, vehicles, variant, grid, indices, compiled=False)
             for i in indices]
 
 
-def metric_columns(vehicles):
+def metric_columns(vehicles: Sequence[str]) -> list[str]:
     """Metric columns of a row, in order."""
     return metrics.critical_columns(vehicles) + metrics.claim_columns(vehicles)
 
 
-def run_sample(task):
+def run_sample(task: Task) -> dict[str, Any]:
     """Evaluate one sample; never raises for a failure of the sample itself.
 
     Returns
@@ -50,7 +58,7 @@ def run_sample(task):
         the row: ``sample``, the parameter columns, ``status``, ``error`` and the metrics
         (None where absent or when the sample failed).
     """
-    row = {'sample': task.sample, **dict(zip(task.names, task.values))}
+    row: dict[str, Any] = {'sample': task.sample, **dict(zip(task.names, task.values))}
     cols = metric_columns(list(task.overrides))
     try:
         found = metrics.evaluate(task.overrides, task.variant, task.grid, task.compiled)

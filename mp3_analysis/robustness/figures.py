@@ -8,30 +8,37 @@ when there is nothing to draw (every value absent).
 
 import math
 import os
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import matplotlib
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_analysis.robustness import metrics
+from mp3_analysis.robustness.space import Parameter
 from mp3_analysis.robustness.summary import most_influential
 
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt
 
 MAX_PANELS = 12
+#: What a figure function returns: (file name, caption), or None when nothing was drawn.
+Figure = tuple[str, str] | None
+Rows = Sequence[Mapping[str, Any]]
 
 
-def _values(rows, column):
+def _values(rows: Rows, column: str) -> NDArray[np.float64]:
     return np.array([r[column] for r in rows if r['status'] == 'ok' and r.get(column) is not None],
                     dtype=float)
 
 
-def _save(fig, out_dir, name):
+def _save(fig: Any, out_dir: str, name: str) -> None:
     fig.savefig(os.path.join(out_dir, name), dpi=100, bbox_inches='tight')
     plt.close(fig)
 
 
-def critical_histograms(rows, vehicle, out_dir):
+def critical_histograms(rows: Rows, vehicle: str, out_dir: str) -> Figure:
     """Histograms of the critical speeds of one vehicle: conditions x modes."""
     n_ok = sum(r['status'] == 'ok' for r in rows)
     if not n_ok:
@@ -67,7 +74,8 @@ def critical_histograms(rows, vehicle, out_dir):
     return name, f'{vehicle}: histograms of the critical speeds'
 
 
-def sobol_bars(sobol_table, outputs, out_dir, stem, title):
+def sobol_bars(sobol_table: Rows, outputs: Sequence[str], out_dir: str, stem: str,
+               title: str) -> Figure:
     """S1 and ST (95 % intervals) per parameter, one panel per output (at most 12)."""
     outputs = [o for o in outputs if any(r['output'] == o for r in sobol_table)][:MAX_PANELS]
     if not outputs:
@@ -96,7 +104,8 @@ def sobol_bars(sobol_table, outputs, out_dir, stem, title):
     return name, title
 
 
-def influence_scatter(rows, params, vehicle, out_dir, sobol_table=None):
+def influence_scatter(rows: Rows, params: Sequence[Parameter], vehicle: str, out_dir: str,
+                      sobol_table: Rows | None = None) -> Figure:
     """Each critical speed of a vehicle against its most influential parameter."""
     cols = [c for c in metrics.critical_columns([vehicle]) if _values(rows, c).size >= 3]
     if not cols:

@@ -16,14 +16,18 @@ to v_max, where the point-mass steady lean reaches the 40 deg lean limit.
 """
 
 import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from mp3_analysis.modes.sweep import EigenSweep, steady_states
 from mp3_analysis.study import claims as study_claims
 from mp3_analysis.study.sweeps import STRAIGHT_TOP, Study, turn_speed_limit
 from mp3_sim.model import Model
+from mp3_sim.trim import TrimResult
 from mp3_sim.vehicle_params import load_vehicle
 
 #: Where the critical speeds are computed: (column tag, turn radius in m; inf = straight).
@@ -64,7 +68,7 @@ CLAIMS = (
 #: Numbers behind a verdict that exist in every sample where the verdict's own number may be
 #: absent: C2's destabilising speed is absent where the weave stays stable up to the grid's
 #: top, so its Sobol indices would be too; this margin always exists.
-EXTRA_VALUES = {
+EXTRA_VALUES: dict[str, str] = {
     'value_C2_re50': 'real part of the scooter_2w weave at the straight speed nearest 50 m/s '
                      '(1/s; C2 needs > 0: unstable by 50 m/s)',
 }
@@ -74,10 +78,10 @@ EXTRA_VALUES = {
 class Grid:
     """Speed grid of every sweep: straight speeds (m/s) and the number of turn speeds."""
 
-    straight: tuple = tuple(float(v) for v in np.arange(1.0, STRAIGHT_TOP + 1e-9, 0.5))
+    straight: tuple[float, ...] = tuple(float(v) for v in np.arange(1.0, STRAIGHT_TOP + 1e-9, 0.5))
     turn_points: int = 40
 
-    def speeds(self, radius, gravity):
+    def speeds(self, radius: float, gravity: float) -> list[float]:
         """Speeds (m/s) of the sweep at ``radius`` (m; inf = straight), gravity in m/s^2."""
         if math.isinf(radius):
             return list(self.straight)
@@ -85,7 +89,7 @@ class Grid:
         return [float(v) for v in np.linspace(min(3.0, 0.4 * top), top, self.turn_points)]
 
 
-def critical_columns(vehicles):
+def critical_columns(vehicles: Sequence[str]) -> list[str]:
     """Names of the critical-speed columns, e.g. ``v_unstable_wobble_straight_mp3`` (m/s).
 
     Then ``v_top_<where>_<vehicle>`` per turn: the highest speed of that sweep (m/s), below
@@ -97,7 +101,7 @@ def critical_columns(vehicles):
                if not math.isinf(r)])
 
 
-def claim_columns(vehicles):
+def claim_columns(vehicles: Sequence[str]) -> list[str]:
     """Names of the conclusion columns (``holds_<id>``, ``value_<id>``).
 
     None unless both vehicles the checks compare are in the study.
@@ -112,17 +116,22 @@ def claim_columns(vehicles):
 class _SampleStudy(Study):
     """The study with a sample's values under every model, on a chosen grid, no files."""
 
-    def __init__(self, overrides, variant, grid, compiled):
-        self.out, self.quick, self.log = None, False, (lambda msg: None)
-        self.figures, self.results, self.models = [], {}, {}
+    def __init__(self, overrides: Mapping[str, Mapping[str, float]], variant: str, grid: Grid,
+                 compiled: bool) -> None:
+        self.out, self.quick = None, False
+        self.log: Callable[[str], None] = lambda msg: None
+        self.figures: list[tuple[str, str]] = []
+        self.results: dict[tuple[Any, ...], Any] = {}
+        self.models: dict[tuple[Any, ...], Model] = {}
         self.base = {name: dict(ov) for name, ov in overrides.items()}
         self.variant = variant
         self.grid = grid
         self.compiled = compiled
-        self.turn_tops = {}         # radius -> highest speed of cut turn sweeps (m/s)
-        self._trims = {}            # (name, variant, radius, overrides) -> turn steady states
+        self.turn_tops: dict[float, float] = {}    # radius -> top of cut turn sweeps (m/s)
+        #: (name, variant, radius, overrides) -> the turn's steady states, in speed order
+        self._trims: dict[tuple[Any, ...], list[TrimResult]] = {}
 
-    def model(self, name, variant, overrides=None):
+    def model(self, name: str, variant: str, overrides: Sequence[str] | None = None) -> Model:
         # the sample's values first, so a '2x' of the same key scales the sampled value
         key = (name, variant, tuple(overrides or ()))
         if key not in self.models:
@@ -131,12 +140,13 @@ class _SampleStudy(Study):
                                      compiled=self.compiled)
         return self.models[key]
 
-    def speeds(self, radius, name='mp3'):
+    def speeds(self, radius: float, name: str = 'mp3') -> list[float]:
         speeds = self.grid.speeds(radius, self.gravity(name))
         top = self.turn_tops.get(radius)
         return speeds if top is None else [v for v in speeds if v <= top]
 
-    def eigen(self, name, variant, radius, overrides=None):
+    def eigen(self, name: str, variant: str, radius: float,
+              overrides: Sequence[str] | None = None) -> EigenSweep:
         """Return the sweep; a turn whose steady state ceases near its top speed is cut there.
 
         Near the 40 deg lean limit a sampled vehicle may have no steady turn (too little
@@ -157,7 +167,7 @@ class _SampleStudy(Study):
             return self.results[key]
         speeds = self.speeds(radius, name)
         trims = self._turn_trims(name, variant, radius, overrides, speeds)
-        if len(trims) == len(speeds):
+        if trims[-1].converged:         # (the hook keeps the first lost one, last)
             model = self.model(name, variant, overrides)
             self.results[key] = EigenSweep(model, speeds, radius, trims=trims)
             return self.results[key]
@@ -171,16 +181,17 @@ class _SampleStudy(Study):
         # a steady state lost below the tail: the sweep as it is (the sample fails on it)
         return super().eigen(name, variant, radius, overrides)
 
-    def _turn_trims(self, name, variant, radius, overrides, speeds):
+    def _turn_trims(self, name: str, variant: str, radius: float,
+                    overrides: Sequence[str] | None, speeds: Sequence[float]) -> list[TrimResult]:
         """Steady states on ``speeds`` up to and with the first one that did not converge."""
         key = (name, variant, radius, tuple(overrides or ()))
         known = self._trims.get(key, [])
         if len(known) >= len(speeds) and all(
                 t.speed == v for t, v in zip(known, speeds)):
             return known[:len(speeds)]
-        found = []
+        found: list[TrimResult] = []
 
-        def keep(trim):
+        def keep(trim: TrimResult) -> None:
             found.append(trim)
             if not trim.converged:
                 raise _TrimLost
@@ -200,7 +211,8 @@ class SweepFailure(RuntimeError):
     """A sweep of a sample could not be trusted (its message is the row's failure reason)."""
 
 
-def evaluate(overrides, variant='simplified', grid=None, compiled=False):
+def evaluate(overrides: Mapping[str, Mapping[str, float]], variant: str = 'simplified',
+             grid: Grid | None = None, compiled: bool = False) -> dict[str, Any]:
     """All metrics of one parameter set.
 
     Parameters
@@ -228,7 +240,7 @@ def evaluate(overrides, variant='simplified', grid=None, compiled=False):
         a trim did not converge (eigenvalues there would be meaningless).
     """
     st = _SampleStudy(overrides, variant, grid or Grid(), compiled)
-    out = {}
+    out: dict[str, Any] = {}
     for veh in overrides:
         for where, radius in CONDITIONS:
             crossings = st.crossings(veh, variant, radius)
@@ -244,7 +256,8 @@ def evaluate(overrides, variant='simplified', grid=None, compiled=False):
     return out
 
 
-def _check_converged(st, veh, radius, overrides=None):
+def _check_converged(st: _SampleStudy, veh: str, radius: float,
+                     overrides: Sequence[str] | None = None) -> None:
     sweep = st.eigen(veh, st.variant, radius, overrides)
     bad = [t for t in sweep.trims if not t.converged]
     if bad:
@@ -255,12 +268,12 @@ def _check_converged(st, veh, radius, overrides=None):
                            f'{bad[0].residual:.2g})')
 
 
-def _claims(st, variant):
+def _claims(st: _SampleStudy, variant: str) -> dict[str, Any]:
     """holds_/value_ columns of the study's conclusion checks (None where not evaluable)."""
     _check_converged(st, 'mp3', math.inf, study_claims.DAMPED)
-    out = {}
+    out: dict[str, Any] = {}
     for cid, _claim, _number in CLAIMS:
-        check = _CHECKS.get(cid)
+        check = _CHECKS[cid]
         try:
             holds = bool(check(st, variant)['holds'])
             value = _VALUES[cid](st, variant)
@@ -275,7 +288,7 @@ def _claims(st, variant):
     return out
 
 
-def _weave_re_at(st, variant, name, speed):
+def _weave_re_at(st: Study, variant: str, name: str, speed: float) -> float:
     """Real part (1/s) of the weave at the straight grid speed nearest ``speed`` (nan if none)."""
     v, z = st.series(name, variant, 'weave')
     if v is None:
@@ -283,53 +296,54 @@ def _weave_re_at(st, variant, name, speed):
     return float(z[int(np.argmin(np.abs(np.asarray(v) - speed)))].real)
 
 
-def _series(st, variant, name, mode, lo, hi, overrides=None):
+def _series(st: Study, variant: str, name: str, mode: str, lo: float, hi: float,
+            overrides: Sequence[str] | None = None) -> NDArray[np.complex128]:
     v, z = st.series(name, variant, mode, overrides=overrides)
     sel = study_claims._in(v, lo, hi)
     return z[sel]
 
 
-def _first(st, name, variant, mode):
+def _first(st: Study, name: str, variant: str, mode: str) -> float | None:
     return study_claims._first(st.crossings(name, variant), mode)
 
 
-def _zeta(st, variant, name, overrides=None):
+def _zeta(st: Study, variant: str, name: str, overrides: Sequence[str] | None = None) -> float:
     return study_claims._zeta(st, name, 'wobble', *study_claims.ZETA_RANGE, overrides=overrides,
                               variant=variant)
 
 
-def _change(st, variant, mode):
+def _change(st: Study, variant: str, mode: str) -> float:
     lo, hi = study_claims.C1_RANGE
     a = _series(st, variant, 'mp3', mode, lo, hi)
     b = _series(st, variant, 'mp3', mode, lo, hi, study_claims.DAMPED)
     return float(np.nanmax(np.abs(a - b)))
 
 
-def _freq_gap(st, variant, overrides=None):
+def _freq_gap(st: Study, variant: str, overrides: Sequence[str] | None = None) -> float:
     lo, hi = study_claims.ZETA_RANGE
     a = _series(st, variant, 'mp3', 'wobble', lo, hi, overrides)
     b = _series(st, variant, 'scooter_2w', 'wobble', lo, hi)
     return float(np.nanmean(np.abs(a.imag - b.imag))) / (2 * math.pi)
 
 
-def _c4(st, variant):
+def _c4(st: Study, variant: str) -> float:
     v, _z = st.series('mp3', variant, 'wobble')
     a = _series(st, variant, 'mp3', 'wobble', 20.0, v[-1])
     b = _series(st, variant, 'scooter_2w', 'wobble', 20.0, v[-1])
     return float(np.nanmin(a.imag - b.imag)) / (2 * math.pi)
 
 
-def _c5(st, variant):
+def _c5(st: Study, variant: str) -> float:
     z1, z2 = _zeta(st, variant, 'mp3'), _zeta(st, variant, 'mp3', study_claims.DAMPED)
     zs = _zeta(st, variant, 'scooter_2w')
     return abs(z2 - zs) - abs(z1 - zs)
 
 
-def _distance(st, variant, radius):
+def _distance(st: Study, variant: str, radius: float) -> float | None:
     # the table prints this median to 2 decimals; the same median, unrounded, over the
     # speeds where both vehicles have the mode (as the check: nan elsewhere)
     a, b = st.eigen('mp3', variant, radius), st.eigen('scooter_2w', variant, radius)
-    dist = []
+    dist: list[float] = []
     for mode in MODES:
         sa, sb = a.mode_series(mode), b.mode_series(mode)
         both = np.isfinite(sa) & np.isfinite(sb)     # where both vehicles have the mode
@@ -337,7 +351,7 @@ def _distance(st, variant, radius):
     return float(np.median(dist)) if dist else None
 
 
-_CHECKS = {
+_CHECKS: dict[str, Callable[[Study, str], dict[str, Any]]] = {
     'C1': study_claims.c1_weave_3w, 'C2': study_claims.c2_weave_2w,
     'C3': study_claims.c3_wobble_lower, 'C4': study_claims.c4_wobble_frequency,
     'C5': study_claims.c5_damped_wobble, 'C6': study_claims.c6_damping_weave,
@@ -345,7 +359,7 @@ _CHECKS = {
     'C8': lambda st, variant: study_claims.c_turns(st, variant, 13.0, True),
     'C9': lambda st, variant: study_claims.c_turns(st, variant, 100.0, False),
 }
-_VALUES = {
+_VALUES: dict[str, Callable[[Study, str], float | None]] = {
     'C1': lambda st, variant: float(np.nanmax(_series(st, variant, 'mp3', 'weave',
                                                       *study_claims.C1_RANGE).real)),
     'C2': lambda st, variant: _first(st, 'scooter_2w', variant, 'weave'),

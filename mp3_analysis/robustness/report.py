@@ -10,10 +10,13 @@ import csv
 import math
 import os
 from collections import Counter
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
 
 from markdown_it import MarkdownIt
 
 from mp3_analysis.robustness import figures, metrics
+from mp3_analysis.robustness.space import Parameter
 from mp3_analysis.robustness.summary import (
     DECIDING_FIELDS,
     SOBOL_FIELDS,
@@ -30,7 +33,7 @@ HTML_HEAD = ('<!doctype html><html><head><meta charset="utf-8"><title>{title}</t
              'img{{max-width:100%}}</style></head><body>\n')
 
 
-def write_csv(path, rows, fields):
+def write_csv(path: str, rows: Iterable[Mapping[str, Any]], fields: Sequence[str]) -> None:
     """Write dict rows (floats with repr) to ``path``."""
     with open(path, 'w', newline='') as fh:
         w = csv.writer(fh, lineterminator='\n')
@@ -40,11 +43,13 @@ def write_csv(path, rows, fields):
                         else r[k] for k in fields])
 
 
-def write_outputs(out_dir, rows, params, manifest, columns):
+def write_outputs(out_dir: str, rows: Sequence[Mapping[str, Any]], params: Sequence[Parameter],
+                  manifest: Mapping[str, Any], columns: Sequence[str]) -> str:
     """Write every output of the study from its rows; return the report's path."""
     summary = conclusion_summary(rows)
     write_csv(os.path.join(out_dir, 'summary.csv'), summary, SUMMARY_FIELDS)
-    table, skipped = [], {}
+    table: list[dict[str, Any]] = []
+    skipped: dict[str, str] = {}
     if manifest['method'] == 'sobol':
         table, skipped = sobol_indices(rows, params, sensitivity_outputs(columns),
                                        seed=manifest['seed'], groups=manifest.get('groups'))
@@ -52,7 +57,7 @@ def write_outputs(out_dir, rows, params, manifest, columns):
     deciding = deciding_parameters(rows, params, [c for c in columns
                                                   if c.startswith('value_')])
     write_csv(os.path.join(out_dir, 'deciding.csv'), deciding, DECIDING_FIELDS)
-    figs = []
+    figs: list[figures.Figure] = []
     vehicles = manifest['vehicles']
     for veh in vehicles:
         figs.append(figures.critical_histograms(rows, veh, out_dir))
@@ -76,12 +81,13 @@ def write_outputs(out_dir, rows, params, manifest, columns):
     return os.path.join(out_dir, 'report.md')
 
 
-def _num(x, fmt='.3g'):
+def _num(x: float | None, fmt: str = '.3g') -> str:
     return '-' if x is None or (isinstance(x, float) and not math.isfinite(x)) \
         else format(x, fmt)
 
 
-def _settings(rows, params, manifest):
+def _settings(rows: Sequence[Mapping[str, Any]], params: Sequence[Parameter],
+              manifest: Mapping[str, Any]) -> list[str]:
     g = manifest['grid']
     lines = ['# Robustness of the paper\'s conclusions (SAE 2008-32-0062)', '',
              (f"Vehicles: {', '.join(f'`{v}`' for v in manifest['vehicles'])}; "
@@ -107,7 +113,7 @@ def _settings(rows, params, manifest):
     return lines
 
 
-def _conclusions(summary, manifest):
+def _conclusions(summary: Sequence[Mapping[str, Any]], manifest: Mapping[str, Any]) -> list[str]:
     lines = ['', '## Conclusions of the paper over the samples', '']
     if not summary:
         return lines + [('The conclusion checks compare `mp3` with `scooter_2w`: run with both '
@@ -130,7 +136,8 @@ def _conclusions(summary, manifest):
     return lines
 
 
-def _sobol(table, skipped, manifest):
+def _sobol(table: Sequence[Mapping[str, Any]], skipped: Mapping[str, str],
+           manifest: Mapping[str, Any]) -> list[str]:
     lines = ['', '## Which unknown decides', '']
     if manifest['method'] != 'sobol':
         return lines + [('Sobol indices need `--method sobol` (Saltelli sampling); the '
@@ -169,7 +176,7 @@ def _sobol(table, skipped, manifest):
     return lines
 
 
-def _deciding(deciding):
+def _deciding(deciding: Sequence[Mapping[str, Any]]) -> list[str]:
     if not deciding:
         return []
     lines = ['', '## The ten parameters that decide each conclusion', '',
@@ -183,7 +190,11 @@ def _deciding(deciding):
     return lines
 
 
-def render_markdown(rows, params, manifest, summary, table, skipped, figs, deciding=()):
+def render_markdown(rows: Sequence[Mapping[str, Any]], params: Sequence[Parameter],
+                    manifest: Mapping[str, Any], summary: Sequence[Mapping[str, Any]],
+                    table: Sequence[Mapping[str, Any]], skipped: Mapping[str, str],
+                    figs: Sequence[tuple[str, str]],
+                    deciding: Sequence[Mapping[str, Any]] = ()) -> str:
     """Return the report as Markdown."""
     lines = _settings(rows, params, manifest) + _conclusions(summary, manifest) \
         + _sobol(table, skipped, manifest) + _deciding(list(deciding))
@@ -198,7 +209,9 @@ def render_markdown(rows, params, manifest, summary, table, skipped, figs, decid
               'where the mode turns unstable as speed rises, `v_stable_...` where it turns '
               'stable; empty when it does not cross on the grid. Conclusion columns: '
               '`holds_<id>` and `value_<id>` (' + ', '.join(
-                  f'`{cid}`: {unit}' for cid, _c, unit in metrics.CLAIMS) + ').']
+                  f'`{cid}`: {unit}' for cid, _c, unit in metrics.CLAIMS) + '); '
+              + '; '.join(f'`{col}`: {text}' for col, text in metrics.EXTRA_VALUES.items())
+              + '.']
     return '\n'.join(lines) + '\n'
 
 

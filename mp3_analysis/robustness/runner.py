@@ -10,19 +10,28 @@ not yet in ``DIR/samples.csv`` are computed on the cluster and stored as they co
 import os
 import shutil
 import sys
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from distributed import Client
+from numpy.typing import NDArray
 
 from tqdm import tqdm
 
 from mp3_analysis.robustness import cluster, sampling, space
-from mp3_analysis.robustness.evaluate import make_tasks, metric_columns
+from mp3_analysis.robustness.evaluate import Task, make_tasks, metric_columns
 from mp3_analysis.robustness.metrics import Grid
 from mp3_analysis.robustness.report import write_outputs
+from mp3_analysis.robustness.space import Parameter
 from mp3_analysis.robustness.store import ResultStore
 from mp3_sim.errors import InputError
 from mp3_sim.model import VARIANTS
-from mp3_sim.vehicle_params import load_vehicle
+from mp3_sim.parameter_ranges import ParameterRange
+from mp3_sim.vehicle_params import Vehicle, load_vehicle
 
+Ranges = Callable[[Vehicle], Sequence[ParameterRange]]
 
 
 @dataclass
@@ -30,17 +39,17 @@ class Options:
     """What defines a study and how it runs (the CLI's options)."""
 
     out: str
-    vehicles: tuple = ('mp3', 'scooter_2w')
+    vehicles: tuple[str, ...] = ('mp3', 'scooter_2w')
     samples: int = 64
     method: str = 'sobol'
     seed: int = 0
-    parameters: tuple = ()
+    parameters: tuple[str, ...] = ()
     model: str = 'simplified'
     grid: Grid = field(default_factory=Grid)
     compiled: bool = False
     groups: str = 'auto'        # Sobol factors: 'auto', 'family' (vehicle parts) or 'none'
-    workers: int = None
-    scheduler: str = None
+    workers: int | None = None
+    scheduler: str | None = None
     resume: bool = False
     timeout: float = 10.0
     dashboard: str = '127.0.0.1:8787'
@@ -48,7 +57,8 @@ class Options:
     progress: bool = True
 
 
-def prepare(opts, ranges=space.vehicle_ranges):
+def prepare(opts: Options, ranges: Ranges = space.vehicle_ranges,
+            ) -> tuple[list[Parameter], NDArray[np.float64], dict[str, Any]]:
     """Validate the options; return (parameters, sample matrix, manifest). Nothing is written.
 
     Raises InputError on bad input.
@@ -71,7 +81,7 @@ def prepare(opts, ranges=space.vehicle_ranges):
         raise InputError(f'--groups {opts.groups}: use auto, family or none')
     grouped = sampling.use_groups(opts.groups, opts.method, opts.samples, params)
     matrix = sampling.sample_matrix(opts.method, params, opts.samples, opts.seed, grouped)
-    manifest = {'vehicles': list(opts.vehicles), 'model': opts.model,
+    manifest: dict[str, Any] = {'vehicles': list(opts.vehicles), 'model': opts.model,
                 'groups': [space.family(p) for p in params] if grouped else None,
                 'compiled': bool(opts.compiled), 'method': opts.method,
                 'seed': opts.seed, 'rows': int(matrix.shape[0]),
@@ -81,7 +91,7 @@ def prepare(opts, ranges=space.vehicle_ranges):
     return params, matrix, manifest
 
 
-def _check_out_dir(opts):
+def _check_out_dir(opts: Options) -> None:
     if opts.resume and not os.path.isdir(opts.out):
         raise InputError(f'--resume: {opts.out} does not exist (run without --resume first)')
     if not opts.resume and os.path.isdir(opts.out) and os.listdir(opts.out):
@@ -89,7 +99,8 @@ def _check_out_dir(opts):
                          'study, or choose a new folder')
 
 
-def run(opts, ranges=space.vehicle_ranges, log=None):
+def run(opts: Options, ranges: Ranges = space.vehicle_ranges,
+        log: Callable[[str], object] | None = None) -> list[dict[str, Any]]:
     """Run (or resume) a study into ``opts.out``; return the rows, sorted by sample."""
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
     params, matrix, manifest = prepare(opts, ranges)
@@ -130,7 +141,8 @@ def run(opts, ranges=space.vehicle_ranges, log=None):
     return ordered
 
 
-def _announce(log, client, manifest, params, done, requested):
+def _announce(log: Callable[[str], object], client: Client, manifest: dict[str, Any],
+              params: Sequence[Parameter], done: int, requested: int) -> None:
     factors = len(set(manifest['groups'])) if manifest.get('groups') else len(params)
     base = manifest['rows'] // (factors + 2)
     if manifest.get('groups'):
@@ -147,11 +159,12 @@ def _announce(log, client, manifest, params, done, requested):
         f'{done} already done')
 
 
-def _compute(client, tasks, store, rows, progress):
+def _compute(client: Client, tasks: Sequence[Task], store: ResultStore,
+             rows: dict[int, dict[str, Any]], progress: bool) -> None:
     bar = tqdm(total=len(tasks), desc='samples', unit='sample', file=sys.stderr,
                disable=not progress or not tasks, dynamic_ncols=True)
 
-    def on_row(row):
+    def on_row(row: dict[str, Any]) -> None:
         if row['sample'] in rows:      # a duplicate completion: the first one stands
             return
         rows[row['sample']] = row

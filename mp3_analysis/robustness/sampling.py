@@ -10,11 +10,13 @@ second-order terms: N base samples give N (D + 2) rows for D parameters, from wh
 
 import math
 import warnings
+from collections.abc import Sequence
 
 import numpy as np
+from numpy.typing import NDArray
 from SALib.sample import latin, sobol
 
-from mp3_analysis.robustness.space import METHODS, group_count, salib_problem
+from mp3_analysis.robustness.space import METHODS, Parameter, group_count, salib_problem
 from mp3_sim.errors import InputError
 
 
@@ -24,7 +26,7 @@ MIN_BASE = 32
 MAX_UNGROUPED = 24
 
 
-def use_groups(mode, method, samples, params):
+def use_groups(mode: str, method: str, samples: int, params: Sequence[Parameter]) -> bool:
     """Decide ``--groups auto|family|none``: Sobol by families when samples are too few.
 
     With D parameters a Saltelli design needs N (D + 2) rows; a full space (hundreds of
@@ -39,7 +41,7 @@ def use_groups(mode, method, samples, params):
     return len(params) > MAX_UNGROUPED and samples < MIN_BASE * (len(params) + 2)
 
 
-def rows_for(method, samples, n_params):
+def rows_for(method: str, samples: int, n_params: int) -> int:
     """Return the number of rows for ``--samples`` (Sobol: rounded up to a multiple of D + 2).
 
     ``n_params`` is the number of Sobol factors (parameters, or families when grouped).
@@ -51,7 +53,8 @@ def rows_for(method, samples, n_params):
     return samples
 
 
-def sample_matrix(method, params, samples, seed, groups=False):
+def sample_matrix(method: str, params: Sequence[Parameter], samples: int, seed: int,
+                  groups: bool = False) -> NDArray[np.float64]:
     """Return the (rows, D) matrix of parameter values, in the parameters' units.
 
     Parameters

@@ -20,6 +20,8 @@ steering damping, trail, caster and wheelbase, all shared by mp3 and scooter_2w.
 import json
 import os
 import sys
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 from SALib.analyze import morris as morris_analyze
@@ -30,8 +32,10 @@ from mp3_analysis.robustness.evaluate import make_tasks, metric_columns
 from mp3_analysis.robustness.metrics import Grid
 from mp3_analysis.robustness.report import write_csv
 from mp3_analysis.robustness.runner import Options, run
+from mp3_analysis.robustness.space import Parameter
 from mp3_analysis.robustness.summary import (conclusion_summary, output_matrix,
                                              sensitivity_outputs)
+from mp3_analysis.study.sweeps import Study
 from mp3_sim.vehicle_params import load_vehicle
 
 VEHICLES = ('mp3', 'scooter_2w')
@@ -40,12 +44,14 @@ DEFAULT_PARAMETERS = ('rider.mass', 'rider.com.z', 'steering.damping', 'steering
 SCREEN_GRID = Grid(tuple(float(v) for v in np.arange(2.0, 50.0 + 1e-9, 4.0)), 8)
 
 
-def screen(client, params, vehicles=VEHICLES, trajectories=2, seed=0, grid=SCREEN_GRID):
+def screen(client: Any, params: Sequence[Parameter], vehicles: Sequence[str] = VEHICLES,
+           trajectories: int = 2, seed: int = 0,
+           grid: Grid = SCREEN_GRID) -> list[tuple[str, float]]:
     """Rank the parameters by Morris screening; return [(name, score)] best first."""
     problem = space.salib_problem(params)
     x = morris_sample.sample(problem, trajectories, num_levels=4, seed=seed)
     tasks = make_tasks(params, x, list(vehicles), 'simplified', grid, range(len(x)))
-    rows = {}
+    rows: dict[int, dict[str, Any]] = {}
     cluster.run_tasks(client, tasks, lambda r: rows.__setitem__(r['sample'], r))
     ordered = [rows[i] for i in range(len(x))]
     score = np.zeros(len(params))
@@ -63,13 +69,14 @@ def screen(client, params, vehicles=VEHICLES, trajectories=2, seed=0, grid=SCREE
     return sorted(zip((p.name for p in params), score.tolist()), key=lambda t: -t[1])
 
 
-def screening_candidates(params):
+def screening_candidates(params: Sequence[Parameter]) -> list[Parameter]:
     """Every parameter except the inertia-tensor scales (see the module docstring)."""
     return [p for p in params if not p.name.endswith('.inertia_scale')]
 
 
-def run_small_study(out_dir, samples=64, top=6, workers=None, seed=0, screening=False,
-                    log=None):
+def run_small_study(out_dir: str, samples: int = 64, top: int = 6, workers: int | None = None,
+                    seed: int = 0, screening: bool = False,
+                    log: Callable[[str], object] | None = None) -> list[dict[str, Any]]:
     """Run a Sobol study over six influential parameters (or the ``top`` screened ones).
 
     Parameters
@@ -92,7 +99,8 @@ def run_small_study(out_dir, samples=64, top=6, workers=None, seed=0, screening=
         the rows of the Sobol study (``out_dir/report.md`` is its report).
     """
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
-    keep, ranked = list(DEFAULT_PARAMETERS), None
+    keep = list(DEFAULT_PARAMETERS)
+    ranked: list[tuple[str, float]] | None = None
     resume = os.path.exists(os.path.join(out_dir, 'run.json'))
     if resume:
         with open(os.path.join(out_dir, 'run.json')) as fh:
@@ -105,7 +113,8 @@ def run_small_study(out_dir, samples=64, top=6, workers=None, seed=0, screening=
             ranked = screen(client, params, seed=seed)
         finally:
             client.close()
-            local.close()
+            if local is not None:
+                local.close()
         keep = [name for name, _s in ranked[:top]]
     opts = Options(out=out_dir, vehicles=VEHICLES, samples=samples, method='sobol', seed=seed,
                    parameters=tuple(keep), workers=workers, resume=resume, dashboard='127.0.0.1:0')
@@ -117,7 +126,7 @@ def run_small_study(out_dir, samples=64, top=6, workers=None, seed=0, screening=
     return rows
 
 
-def study_page(st, samples=64, workers=None):
+def study_page(st: Study, samples: int = 64, workers: int | None = None) -> tuple[str, str]:
     """Run the small study into ``<study folder>/robustness``; return a study report page.
 
     One of the study's extra pages (mp3_analysis.cli.study; a page is ``page(study) ->

@@ -18,9 +18,13 @@ keeps it physical), its range the largest one that keeps every component in its 
 
 import math
 import re
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any, Union
 
 from mp3_sim.errors import InputError
+from mp3_sim.parameter_ranges import ParameterRange
+from mp3_sim.vehicle_params import Vehicle
 
 #: Sampling methods (:mod:`sampling`).
 METHODS = ('sobol', 'lhs', 'random')
@@ -40,15 +44,15 @@ class Parameter:
     nominal: float
     unit: str
     source: str
-    targets: tuple
+    targets: tuple[tuple[Any, ...], ...]
 
     @property
-    def shared(self):
+    def shared(self) -> bool:
         """True when the column applies to more than one vehicle."""
         return len(self.targets) > 1
 
 
-def vehicle_ranges(vehicle):
+def vehicle_ranges(vehicle: Vehicle) -> list[ParameterRange]:
     """Return the vehicle's parameter ranges (``Vehicle.parameter_ranges()``)."""
     provider = getattr(vehicle, 'parameter_ranges', None)
     if provider is None:
@@ -57,7 +61,9 @@ def vehicle_ranges(vehicle):
     return list(provider())
 
 
-def build_space(vehicles, subset=None, ranges=vehicle_ranges):
+def build_space(vehicles: Sequence[Vehicle], subset: Sequence[str] | None = None,
+                ranges: Callable[[Vehicle], Sequence[ParameterRange]] = vehicle_ranges,
+                ) -> list[Parameter]:
     """Collect the study's parameters.
 
     Parameters
@@ -114,16 +120,21 @@ class TensorScale:
     high: float
     unit: str
     source: str
-    components: tuple
+    components: tuple[tuple[str, float], ...]
 
 
-def tensor_scales(ranges):
+#: A range of the space: one scalar's, or a factor on a whole tensor.
+Range = Union[ParameterRange, TensorScale]
+
+
+def tensor_scales(ranges: Sequence[ParameterRange]) -> list[Range]:
     """Replace the ranged components of each inertia tensor by one :class:`TensorScale`.
 
     The scale range is the intersection of every component's range divided by its nominal
     (components with a zero nominal stay zero under any scale). Other ranges pass unchanged.
     """
-    groups, out = {}, []
+    groups: dict[str, list[ParameterRange]] = {}
+    out: list[ParameterRange | str] = []
     for r in ranges:
         match = TENSOR_COMPONENT.match(r.key)
         if match is None:
@@ -136,7 +147,7 @@ def tensor_scales(ranges):
     return [_scale(item, groups[item]) if isinstance(item, str) else item for item in out]
 
 
-def _scale(body, components):
+def _scale(body: str, components: Sequence[ParameterRange]) -> TensorScale:
     low, high = 0.0, math.inf
     for r in components:
         if r.nominal > 0:
@@ -149,12 +160,12 @@ def _scale(body, components):
                        tuple((r.key, float(r.nominal)) for r in components))
 
 
-def _same(a, b):
+def _same(a: Range, b: Range | None) -> bool:
     return b is not None and (a.nominal, a.low, a.high, getattr(a, 'components', None)) == (
         b.nominal, b.low, b.high, getattr(b, 'components', None))
 
 
-def _parameter(name, r, targets):
+def _parameter(name: str, r: Range, targets: tuple[tuple[Any, ...], ...]) -> Parameter:
     low, high = float(r.low), float(r.high)
     if not (math.isfinite(low) and math.isfinite(high)) or not low < high:
         raise InputError(f"parameter {name}: empty range [{r.low}, {r.high}] (need low < high)")
@@ -165,8 +176,8 @@ def _parameter(name, r, targets):
                      str(r.source or ''), targets)
 
 
-def _select(params, subset):
-    chosen = []
+def _select(params: Sequence[Parameter], subset: Sequence[str]) -> list[Parameter]:
+    chosen: list[Parameter] = []
     for want in subset:
         hits = [p for p in params if p.name == want or (':' not in want and any(
             t[1] == want or p.name.split(':')[-1] == want for t in p.targets))]
@@ -182,7 +193,7 @@ def _select(params, subset):
 LAYOUT_KEYS = ('gravity', 'wheelbase', 'track')
 
 
-def family(param):
+def family(param: Parameter) -> str:
     """Return the family (Sobol group) of a parameter: its vehicle part, with its vehicle.
 
     ``rider.mass`` -> ``rider``; ``mp3:front_wheel.tyre.lateral.pKy1`` -> ``mp3:front_wheel.tyre``;
@@ -199,30 +210,31 @@ def family(param):
     return f'{vehicle}:{part}' if vehicle else part
 
 
-def salib_problem(params, groups=False):
+def salib_problem(params: Sequence[Parameter], groups: bool = False) -> dict[str, Any]:
     """Return the SALib problem dict (names and bounds; families as groups when asked)."""
-    problem = {'num_vars': len(params), 'names': [p.name for p in params],
+    problem: dict[str, Any] = {'num_vars': len(params), 'names': [p.name for p in params],
                'bounds': [[p.low, p.high] for p in params]}
     if groups:
         problem['groups'] = [family(p) for p in params]
     return problem
 
 
-def group_count(params, groups):
+def group_count(params: Sequence[Parameter], groups: bool) -> int:
     """Return the number of Sobol factors: families (grouped) or parameters."""
     return len({family(p) for p in params}) if groups else len(params)
 
 
-def overrides(params, values, vehicle_names):
+def overrides(params: Sequence[Parameter], values: Iterable[float],
+              vehicle_names: Sequence[str]) -> dict[str, dict[str, float]]:
     """Per-vehicle override mappings {key: value} of one sample row (values in column order)."""
-    out = {n: {} for n in vehicle_names}
+    out: dict[str, dict[str, float]] = {n: {} for n in vehicle_names}
     for p, x in zip(params, values):
         for veh, key, *base in p.targets:
             out[veh][key] = float(x) * base[0] if base else float(x)
     return out
 
 
-def to_json(params):
+def to_json(params: Sequence[Parameter]) -> list[dict[str, Any]]:
     """Return the parameters as JSON-ready dicts (for the run manifest and the report)."""
     return [{'name': p.name, 'low': p.low, 'high': p.high, 'nominal': p.nominal,
              'unit': p.unit, 'source': p.source, 'targets': [list(t) for t in p.targets]}

@@ -13,6 +13,8 @@ with ``repr`` (they read back bit for bit); an absent value is an empty field. A
 import csv
 import json
 import os
+from collections.abc import Iterable, Mapping, Sequence
+from typing import IO, Any
 
 import pyarrow as pa
 import pyarrow.parquet as pq
@@ -24,7 +26,7 @@ ROWS = 'samples.csv'
 PARQUET = 'samples.parquet'
 
 
-def column_kind(name):
+def column_kind(name: str) -> str:
     """'int', 'str', 'bool' or 'float' for a row column."""
     if name == 'sample':
         return 'int'
@@ -33,7 +35,7 @@ def column_kind(name):
     return 'bool' if name.startswith('holds_') else 'float'
 
 
-def _encode(value):
+def _encode(value: object) -> str:
     if value is None:
         return ''
     if isinstance(value, bool):
@@ -43,7 +45,7 @@ def _encode(value):
     return str(value)
 
 
-def _decode(kind, text):
+def _decode(kind: str, text: str) -> str | int | bool | float | None:
     if kind == 'str':
         return text
     if text == '':
@@ -60,22 +62,23 @@ def _decode(kind, text):
 class ResultStore:
     """Rows of one study folder, streamed as they complete."""
 
-    def __init__(self, out_dir, columns):
+    def __init__(self, out_dir: str, columns: Sequence[str]) -> None:
         """Use ``out_dir`` (which exists) with the row ``columns`` (in order)."""
         self.dir = out_dir
         self.columns = list(columns)
         self.path = os.path.join(out_dir, ROWS)
-        self._fh = None
+        self._fh: IO[str] | None = None
+        self._writer: Any = None        # csv.writer of _fh
 
     # ---- manifest ------------------------------------------------------------------------
-    def write_manifest(self, manifest):
+    def write_manifest(self, manifest: Mapping[str, Any]) -> None:
         """Write ``run.json`` (atomic replace)."""
         tmp = os.path.join(self.dir, MANIFEST + '.tmp')
         with open(tmp, 'w') as fh:
             json.dump(manifest, fh, indent=1)
         os.replace(tmp, os.path.join(self.dir, MANIFEST))
 
-    def check_manifest(self, manifest):
+    def check_manifest(self, manifest: Mapping[str, Any]) -> None:
         """Raise InputError unless ``run.json`` defines the same samples as ``manifest``."""
         path = os.path.join(self.dir, MANIFEST)
         try:
@@ -89,7 +92,7 @@ class ResultStore:
                                  f'({_short(old.get(key))}, now {_short(value)})')
 
     # ---- rows ----------------------------------------------------------------------------
-    def load(self):
+    def load(self) -> dict[int, dict[str, Any]]:
         """Return {sample: row} of the complete rows on disk; drop a torn last line."""
         if not os.path.exists(self.path):
             return {}
@@ -104,10 +107,11 @@ class ResultStore:
         if header != self.columns:
             raise InputError(f'--resume: {self.path} has other columns than this study')
         kinds = [column_kind(c) for c in header]
-        rows = {}
+        rows: dict[int, dict[str, Any]] = {}
         for fields in reader:
             try:
-                row = {c: _decode(k, f) for c, k, f in zip(header, kinds, fields, strict=True)}
+                row: dict[str, Any] = {c: _decode(k, f)
+                                       for c, k, f in zip(header, kinds, fields, strict=True)}
             except ValueError:
                 continue                        # a damaged line: the sample is recomputed
             rows[row['sample']] = row
@@ -116,7 +120,7 @@ class ResultStore:
                 fh.truncate(len(keep.encode()))
         return rows
 
-    def append(self, row):
+    def append(self, row: Mapping[str, Any]) -> None:
         """Write one row and flush it to disk."""
         if self._fh is None:
             new = not os.path.exists(self.path) or os.path.getsize(self.path) == 0
@@ -128,13 +132,13 @@ class ResultStore:
         self._fh.flush()
         os.fsync(self._fh.fileno())
 
-    def close(self):
+    def close(self) -> None:
         """Close the streamed file."""
         if self._fh is not None:
             self._fh.close()
             self._fh = None
 
-    def write_parquet(self, rows):
+    def write_parquet(self, rows: Iterable[Mapping[str, Any]]) -> None:
         """Write ``samples.parquet``: the rows sorted by sample, one typed column each."""
         rows = sorted(rows, key=lambda r: r['sample'])
         types = {'int': pa.int64(), 'str': pa.string(), 'bool': pa.bool_(),
@@ -144,6 +148,6 @@ class ResultStore:
         pq.write_table(table, os.path.join(self.dir, PARQUET))
 
 
-def _short(value):
+def _short(value: object) -> str:
     text = json.dumps(value)
     return text if len(text) <= 60 else text[:57] + '...'

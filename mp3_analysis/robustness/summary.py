@@ -13,24 +13,30 @@
 """
 
 import math
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 from SALib.analyze import sobol as sobol_analyze
 from scipy.stats import binomtest, spearmanr
 
 from mp3_analysis.robustness import metrics
+from mp3_analysis.robustness.space import Parameter
+
+Row = Mapping[str, Any]
 
 SUMMARY_FIELDS = ['claim', 'conclusion', 'samples', 'not_evaluable', 'holds', 'share',
                   'ci95_low', 'ci95_high', 'value', 'value_median', 'value_p05', 'value_p95']
 SOBOL_FIELDS = ['output', 'parameter', 'S1', 'S1_conf', 'ST', 'ST_conf']
 
 
-def ok_rows(rows):
+def ok_rows(rows: Sequence[Row]) -> list[Row]:
     """Return the rows of successful samples, sorted by sample."""
     return sorted((r for r in rows if r['status'] == 'ok'), key=lambda r: r['sample'])
 
 
-def conclusion_summary(rows):
+def conclusion_summary(rows: Sequence[Row]) -> list[dict[str, Any]]:
     """One dict per conclusion check (see SUMMARY_FIELDS); empty without the checks.
 
     The share counts the successful samples where the check could be evaluated (a sample in
@@ -44,13 +50,16 @@ def conclusion_summary(rows):
         flags = [r.get(f'holds_{cid}') for r in good]
         known = [f for f in flags if f is not None]
         n, k = len(known), int(sum(known))
-        low = high = share = None
+        low: float | None = None
+        high: float | None = None
+        share: float | None = None
         if n:
             ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method='wilson')
             low, high, share = float(ci.low), float(ci.high), k / n
         vals = np.array([r[f'value_{cid}'] for r in good
                          if r.get(f'value_{cid}') is not None], dtype=float)
-        q = [float(x) for x in np.percentile(vals, [50, 5, 95])] if vals.size else [None] * 3
+        q: list[float | None] = [float(x) for x in np.percentile(vals, [50, 5, 95])] \
+            if vals.size else [None] * 3
         out.append({'claim': cid, 'conclusion': claim, 'samples': n,
                     'not_evaluable': len(flags) - n, 'holds': k, 'share': share,
                     'ci95_low': low, 'ci95_high': high, 'value': number,
@@ -58,12 +67,13 @@ def conclusion_summary(rows):
     return out
 
 
-def sensitivity_outputs(columns):
+def sensitivity_outputs(columns: Sequence[str]) -> list[str]:
     """Return the outputs to estimate: critical speeds, conclusion numbers and flags."""
     return [c for c in columns if c.startswith(('v_', 'value_', 'holds_'))]
 
 
-def output_matrix(rows, output, block=None):
+def output_matrix(rows: Sequence[Row], output: str,
+                  block: int | None = None) -> tuple[NDArray[np.float64] | None, str]:
     """(values in sample order, reason) for one output; values None when not estimable.
 
     ``block`` (the Saltelli block, factors + 2 rows per base sample): a block with a failed
@@ -94,7 +104,9 @@ def output_matrix(rows, output, block=None):
     return y, note
 
 
-def sobol_indices(rows, params, outputs, seed=0, groups=None):
+def sobol_indices(rows: Sequence[Row], params: Sequence[Parameter], outputs: Sequence[str],
+                  seed: int = 0, groups: Sequence[str] | None = None,
+                  ) -> tuple[list[dict[str, Any]], dict[str, str]]:
     """Sobol indices of every estimable output.
 
     Parameters
@@ -116,14 +128,15 @@ def sobol_indices(rows, params, outputs, seed=0, groups=None):
         estimated on fewer blocks: the reason says so).
     """
     rows = sorted(rows, key=lambda r: r['sample'])
-    problem = {'num_vars': len(params), 'names': [p.name for p in params],
+    problem: dict[str, Any] = {'num_vars': len(params), 'names': [p.name for p in params],
                'bounds': [[p.low, p.high] for p in params]}
     names = [p.name for p in params]
     if groups:
         problem['groups'] = list(groups)
         names = list(dict.fromkeys(groups))
     block = len(names) + 2
-    table, skipped = [], {}
+    table: list[dict[str, Any]] = []
+    skipped: dict[str, str] = {}
     for out in outputs:
         y, why = output_matrix(rows, out, block)
         if why:
@@ -144,7 +157,8 @@ def sobol_indices(rows, params, outputs, seed=0, groups=None):
 DECIDING_FIELDS = ['output', 'rank', 'parameter', 'family', 'spearman', 'samples']
 
 
-def deciding_parameters(rows, params, outputs, top=10):
+def deciding_parameters(rows: Sequence[Row], params: Sequence[Parameter], outputs: Sequence[str],
+                        top: int = 10) -> list[dict[str, Any]]:
     """Return the ``top`` parameters deciding each output: largest |Spearman rank correlation|.
 
     Over the successful samples where the output exists (every row of any design: each
@@ -171,7 +185,8 @@ def deciding_parameters(rows, params, outputs, top=10):
     return table
 
 
-def most_influential(rows, params, output, sobol_table=None):
+def most_influential(rows: Sequence[Row], params: Sequence[Parameter], output: str,
+                     sobol_table: Sequence[Row] | None = None) -> str | None:
     """Return the parameter that matters most for ``output``.
 
     The largest total Sobol index ST, else (no indices) the largest |Spearman rank
