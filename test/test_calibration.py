@@ -99,3 +99,55 @@ def test_an_empty_range_is_one_line_and_exit_2(tmp_path, capsys, monkeypatch):
     err = capsys.readouterr().err.strip()
     assert 'steering.trail: empty range' in err and '\n' not in err, err
     assert not out.exists()
+
+
+class _FileStudy:
+    """The study's sample evaluator on written vehicle files (by name: mp3, scooter_2w)."""
+
+    @staticmethod
+    def make(paths):
+        from mp3_analysis.robustness import metrics
+        from mp3_sim.model import Model
+        from mp3_sim.vehicle_params import load_vehicle
+
+        class Study(metrics._SampleStudy):
+            def model(self, name, variant, overrides=None):
+                key = (name, variant, tuple(overrides or ()))
+                if key not in self.models:
+                    self.models[key] = Model(load_vehicle(paths[name],
+                                                          overrides=list(overrides or [])),
+                                             variant, compiled=False)
+                return self.models[key]
+        return Study({n: {} for n in paths}, 'simplified', metrics.Grid(), False)
+
+
+def test_calibrated_files_meet_the_claims_they_report(tmp_path):
+    """calibrate C4 (one variable), then the written files alone, loaded afresh: the study's
+    own check holds and the calibration margin recomputed from the files equals the reported
+    one (the files load to the calibrated numbers to 1e-12; sweeps agree to the trim tolerance).
+    """
+    import json
+
+    from mp3_analysis.calibration.problem import GRID
+    from mp3_analysis.cli.parser import main
+    from mp3_analysis.modes.sweep import EigenSweep
+    from mp3_analysis.robustness import metrics
+    out = tmp_path / 'cal'
+    assert main(['calibrate', '--claims', 'C4', '--parameters', 'mp3:four_link.tube_offset',
+                 '--out', str(out)]) == 0
+    report = json.loads((out / 'calibration.json').read_text())
+    (row,) = report['claims']
+    assert row['feasible'] == 'yes' and row['study'] == 'holds'
+    assert report['changed'] == 1 and report['margins']['C4'] >= 0.05 - 1e-6
+    st = _FileStudy.make(report['files'])
+    found = metrics._claims(st, 'simplified')
+    assert found['holds_C4'] is True and found['value_C4'] > 0
+    # the margin calibrate reports, from the files' own sweeps on the calibration grid
+    series = {}
+    for model, over in (('mp3', None), ('mp3_2x', ['steering_damping=2x']),
+                        ('scooter_2w', None)):
+        sweep = EigenSweep(st.model(model.split('_2x')[0], 'simplified', over), GRID)
+        for mode in ('weave', 'wobble'):
+            series[(model, mode)] = sweep.mode_series(mode)
+    name, fn, _unit, _buffer = MARGINS['C4'][0]
+    assert fn(np.array(GRID), series) == pytest.approx(report['margins'][name], abs=1e-6)
