@@ -6,6 +6,7 @@ The gradient of a margin through the exact eigenvalue sensitivities and the data
 checked against a central difference of the margin itself (sweeps redone at u +- h).
 """
 
+import csv
 import math
 import subprocess
 import sys
@@ -134,10 +135,15 @@ def test_calibrated_files_meet_the_claims_they_report(tmp_path):
     from mp3_analysis.robustness import metrics
     out = tmp_path / 'cal'
     assert main(['calibrate', '--claims', 'C4', '--parameters', 'mp3:four_link.tube_offset',
-                 '--out', str(out)]) == 0
+                 '--each', '--out', str(out)]) == 0
     report = json.loads((out / 'calibration.json').read_text())
     (row,) = report['claims']
     assert row['feasible'] == 'yes' and row['study'] == 'holds'
+    with open(out / 'feasibility.csv', newline='') as fh:
+        (alone,) = list(csv.DictReader(fh))          # the claim calibrated by itself
+    assert (alone['claim'], alone['feasible'], alone['study']) == ('C4', 'yes', 'holds')
+    assert float(alone['distance']) == pytest.approx(report['distance'], abs=1e-3)
+    assert '## Each claim alone' in (out / 'report.md').read_text()
     assert report['changed'] == 1 and report['margins']['C4'] >= 0.05 - 1e-6
     st = _FileStudy.make(report['files'])
     found = metrics._claims(st, 'simplified')

@@ -79,6 +79,61 @@ def write_report(out_dir: str, summary: dict[str, Any], changes: Sequence[Mappin
     return os.path.join(out_dir, 'report.md')
 
 
+FEASIBILITY_FIELDS = ('claim', 'feasible', 'study', 'nominal', 'result', 'distance', 'changed',
+                      'evaluations', 'moved', 'binding')
+
+
+def write_feasibility(out_dir: str, rows: Sequence[Mapping[str, Any]]) -> str:
+    """Write ``feasibility.csv`` and append the per-claim section to ``report.md``/``.html``.
+
+    One row per claim calibrated alone (``calibrate --each``): feasible within the ranges or
+    not, the study's verdict at its nearest pair, margins at nominal and there, the distance
+    (range units), the numbers changed, the five largest moves (range units) and, where the
+    margin stays negative, the binding bounds with the first-order distance past them.
+    """
+    import csv
+
+    def text(row: Mapping[str, Any], key: str) -> str:
+        value = row.get(key)
+        if key == 'moved':
+            return '; '.join(f'{n} {d:+.3f}' for n, d in value or [])
+        if key == 'binding':
+            return '; '.join(
+                f"{name}: " + ', '.join(f'{p} ({side})' for p, side, _g in info['bounds'][:6])
+                + (f" past by {info['past_bounds']:.3f}" if info['past_bounds'] is not None
+                   else ' (free directions remain)' if info.get('free') else '')
+                for name, info in (value or {}).items())
+        return f'{value:.4g}' if isinstance(value, float) else str(value)
+    path = os.path.join(out_dir, 'feasibility.csv')
+    with open(path, 'w', newline='', encoding='utf-8') as fh:
+        writer = csv.writer(fh, lineterminator='\n')
+        writer.writerow(FEASIBILITY_FIELDS)
+        for row in rows:
+            writer.writerow([text(row, k) for k in FEASIBILITY_FIELDS])
+    lines = ['', '## Each claim alone', '',
+             'Each constrained claim calibrated by itself from the nominal pair (`--each`): '
+             'whether a pair within the ranges meets it, the study check at that nearest pair, '
+             'how far it lies (range units), the largest moves, and the bounds that bind where '
+             'the margin stays negative (`feasibility.csv`).', '',
+             '| claim | feasible within the ranges | study check | margins nominal -> result '
+             '| distance | numbers changed | largest moves (range units) | binding bounds |',
+             '|---|---|---|---|---|---|---|---|']
+    lines += [f"| {r['claim']} | {text(r, 'feasible')} | {text(r, 'study')} | "
+              f"{text(r, 'nominal')} -> {text(r, 'result')} | {text(r, 'distance')} | "
+              f"{text(r, 'changed')} | {text(r, 'moved') or '-'} | "
+              f"{text(r, 'binding') or '-'} |" for r in rows]
+    md_path = os.path.join(out_dir, 'report.md')
+    with open(md_path, encoding='utf-8') as fh:
+        md = fh.read() + '\n'.join(lines) + '\n'
+    with open(md_path, 'w', encoding='utf-8') as fh:
+        fh.write(md)
+    html = MarkdownIt('commonmark').enable('table').render(md)
+    with open(os.path.join(out_dir, 'report.html'), 'w', encoding='utf-8') as fh:
+        fh.write('<!doctype html><html><head><meta charset="utf-8"><title>calibration'
+                 '</title></head><body>' + html + '</body></html>\n')
+    return path
+
+
 def margin_text(values: Mapping[str, float], claim: str) -> str:
     """'name value unit' for the margins of ``claim`` (>= 0 holds)."""
     return ', '.join(f'{name} {values[name]:+.3g} {unit}'

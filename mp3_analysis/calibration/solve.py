@@ -56,15 +56,20 @@ def _constraints(problem: Problem, cached: _Cached) -> list[dict[str, Any]]:
     return cons
 
 
-def solve_from(problem: Problem, start: ArrayLike, max_iter: int = 30) -> dict[str, Any]:
-    """SLSQP from ``start`` (normalised); return a dict with the point and its margins."""
+def solve_from(problem: Problem, start: ArrayLike, max_iter: int = 30,
+               box: tuple[float, float] = (0.0, 1.0)) -> dict[str, Any]:
+    """SLSQP from ``start`` (normalised); return a dict with the point and its margins.
+
+    ``box``: the bounds of every normalised variable, (0, 1) = the ranges; a wider box (e.g.
+    (-0.5, 1.5)) finds the nearest point past the ranges where they bind.
+    """
     cached = _Cached(problem)
     res = minimize(lambda u: float(np.sum((u - problem.u0) ** 2)), np.asarray(start, float),
                    jac=lambda u: 2 * (u - problem.u0), method='SLSQP',
-                   bounds=[(0.0, 1.0)] * len(problem.u0),
+                   bounds=[box] * len(problem.u0),
                    constraints=_constraints(problem, cached),
                    options={'maxiter': max_iter, 'ftol': 1e-6})
-    u = np.clip(res.x, 0.0, 1.0)
+    u = np.clip(res.x, *box)
     # moves below SNAP of a range are the optimiser's noise: those numbers stay as they were
     u = np.where(np.abs(u - problem.u0) <= SNAP, problem.u0, u)
     margins, grads = cached(u)

@@ -14,7 +14,8 @@ import numpy as np
 
 from mp3_analysis.calibration.margins import ALL_CLAIMS, CONSTRAINED
 from mp3_analysis.calibration.problem import VEHICLES, Problem
-from mp3_analysis.calibration.report import margin_text, weave_drivers, write_report
+from mp3_analysis.calibration.report import (margin_text, weave_drivers, write_feasibility,
+                                             write_report)
 from mp3_analysis.calibration.solve import binding, solve_from, starts, study_verdict
 from mp3_analysis.calibration.files import write_files
 from mp3_analysis.robustness import metrics
@@ -57,6 +58,10 @@ def add_parser(sub):
     p.add_argument('--start', default=None, metavar='JSON',
                    help="continue from the point of an earlier run's calibration.json")
     p.add_argument('--max-iter', type=int, default=30)
+    p.add_argument('--each', action='store_true',
+                   help='also calibrate each constrained claim alone: per claim, feasible '
+                        'within the ranges or not, the nearest pair, the binding bounds '
+                        '(DIR/feasibility.csv and a report section)')
     p.add_argument('--vm', action='store_true',
                    help='CasADi virtual machine (default: compiled when a compiler exists)')
     where = p.add_mutually_exclusive_group()
@@ -136,10 +141,32 @@ def run(args) -> int:
     drivers = weave_drivers(problem, grads0)
     summary['explanation'] = explanation(drivers)
     write_report(args.out, summary | {'files': paths}, changes, drivers)
+    if getattr(args, 'each', False):
+        write_feasibility(args.out, _each(constrained, names, compiled, args, nominal_verdict))
     print(f'calibrate: {sum(c["feasible"].startswith("yes") for c in summary["claims"])} of '
           f'{len(claims)} claims met; {len(changes)} numbers changed; report in '
           f'{args.out}/report.md', file=sys.stderr)
     return 0
+
+
+def _each(constrained, names, compiled, args, nominal_verdict):
+    """Per constrained claim: the calibration of that claim alone (nominal start), its row."""
+    rows = []
+    for cid in constrained:
+        problem = Problem([cid], names, compiled=compiled)
+        nominal, _g = problem.evaluate(problem.u0)
+        best = _solve_all(problem, 1, args.seed, args.max_iter, args)
+        verdict, _found = study_verdict(problem, best['u'])
+        summary = _summary(problem, [cid], [cid], nominal, best, verdict, nominal_verdict, 1)
+        order = np.argsort(-np.abs(best['u'] - problem.u0))
+        moved = [(problem.params[j].name, float(best['u'][j] - problem.u0[j]))
+                 for j in order[:5] if best['u'][j] != problem.u0[j]]
+        rows.append(summary['claims'][0] | {
+            'distance': best['distance'], 'changed': summary['changed'],
+            'evaluations': problem.evaluations, 'moved': moved})
+        print(f"calibrate {cid} alone: {rows[-1]['feasible']} (distance "
+              f"{best['distance']:.3f}, {summary['changed']} numbers)", file=sys.stderr)
+    return rows
 
 
 def weave_crossing(problem, u):
