@@ -121,3 +121,29 @@ def test_unranged_vehicle_and_bad_input():
                              capture_output=True, text=True)
         assert res.returncode == 2
         assert len(res.stderr.strip().splitlines()) == 1 and text in res.stderr
+
+
+def test_exact_derivatives_in_a_steady_turn_of_a_modified_vehicle():
+    """A leaning steady state (R = 100 m, 25 m/s) of a modified scooter_2w (trail 0.1 m, rider
+    95 kg): the steady state's own dependence on p (implicit-function theorem) is no longer
+    the upright one. The central differences scatter by ~1e-6 relative with h here (the
+    turn's trims carry more rounding), so the bound is the issue's 1e-5.
+    """
+    vehicle = load_vehicle('scooter_2w').with_overrides({'steering.trail': 0.1,
+                                                         'rider.mass': 95.0})
+    model = Model(vehicle, 'simplified', compiled=False)
+    t = sweep(model, [25.0], 100.0)[0]
+    t = newton(model, 25.0, 100.0, t.x, t.z, t.u, tol=1e-14)
+    a, _b = t.linearize()
+    modes = _separated_modes(a)
+    assert modes
+    keys = data_jacobian(model, select_ranges(model.vehicle, ['steering.trail', 'rider.com.z',
+                                                              'main_body.com.x']))
+    for target in modes[:3]:
+        pair = eigenpair(a, target)
+        d_p, _d_v = eigenvalue_derivatives(t, pair)
+        for key in keys:
+            exact = d_p @ key.dp
+            fd = _central(model, key.key, key.nominal, 3e-3 * (key.high - key.low), t,
+                          pair.value)
+            assert abs(exact - fd) <= 1e-5 * abs(exact), (key.key, pair.value, exact, fd)
