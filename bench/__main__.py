@@ -12,7 +12,8 @@ from bench import harness
 BENCHMARKS = ['bench.bench_sim', 'bench.bench_sweep', 'bench.bench_cli_sweep',
               'bench.bench_codegen', 'bench.bench_mcap',
               'bench.bench_tyre', 'bench.bench_nodes', 'bench.bench_visual',
-              'bench.bench_robustness', 'bench.bench_parameters', 'bench.bench_nonlinear']
+              'bench.bench_robustness', 'bench.bench_parameters', 'bench.bench_nonlinear',
+              'bench.bench_calibration']
 
 
 def main(argv=None):

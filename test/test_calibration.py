@@ -123,9 +123,11 @@ class _FileStudy:
 
 
 def test_calibrated_files_meet_the_claims_they_report(tmp_path):
-    """calibrate C4 (one variable), then the written files alone, loaded afresh: the study's
-    own check holds and the calibration margin recomputed from the files equals the reported
-    one (the files load to the calibrated numbers to 1e-12; sweeps agree to the trim tolerance).
+    """Calibrated files alone, loaded afresh, meet the claim calibrate reports.
+
+    Calibrate C4 (one variable): the study's own check holds on the written files and the
+    calibration margin recomputed from them equals the reported one (the files load to the
+    calibrated numbers to 1e-12; the sweeps agree to the trim tolerance).
     """
     import json
 

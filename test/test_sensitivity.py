@@ -124,10 +124,12 @@ def test_unranged_vehicle_and_bad_input():
 
 
 def test_exact_derivatives_in_a_steady_turn_of_a_modified_vehicle():
-    """A leaning steady state (R = 100 m, 25 m/s) of a modified scooter_2w (trail 0.1 m, rider
-    95 kg): the steady state's own dependence on p (implicit-function theorem) is no longer
-    the upright one. The central differences scatter by ~1e-6 relative with h here (the
-    turn's trims carry more rounding), so the bound is the issue's 1e-5.
+    """Exact derivatives in a leaning steady state of a modified vehicle.
+
+    R = 100 m, 25 m/s, scooter_2w with trail 0.1 m and a 95 kg rider: the steady state's own
+    dependence on p (implicit-function theorem) is no longer the upright one. The central
+    differences scatter by ~1e-6 relative with h here (the turn's trims carry more
+    rounding), so the bound is the issue's 1e-5.
     """
     vehicle = load_vehicle('scooter_2w').with_overrides({'steering.trail': 0.1,
                                                          'rider.mass': 95.0})

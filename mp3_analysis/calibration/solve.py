@@ -64,6 +64,7 @@ def solve_from(problem: Problem, start: ArrayLike, max_iter: int = 30,
     (-0.5, 1.5)) finds the nearest point past the ranges where they bind.
     """
     cached = _Cached(problem)
+    before = problem.evaluations
     res = minimize(lambda u: float(np.sum((u - problem.u0) ** 2)), np.asarray(start, float),
                    jac=lambda u: 2 * (u - problem.u0), method='SLSQP',
                    bounds=[box] * len(problem.u0),
@@ -75,6 +76,7 @@ def solve_from(problem: Problem, start: ArrayLike, max_iter: int = 30,
     margins, grads = cached(u)
     return {'u': u, 'margins': margins, 'gradients': grads, 'success': bool(res.success),
             'message': str(res.message), 'iterations': int(res.nit),
+            'evaluations': problem.evaluations - before,
             'distance': problem.distance(u)}
 
 
@@ -122,3 +124,79 @@ def starts(problem: Problem, count: int, seed: int) -> list[NDArray[np.float64]]
     """Return the nominal, then ``count - 1`` uniform random points of the box (seeded)."""
     rng = np.random.default_rng(seed)
     return [problem.u0] + [rng.random(problem.u0.size) for _ in range(count - 1)]
+
+
+def _margin_callbacks(problem: Problem, cached: _Cached) -> Any:
+    """Return the margins minus their buffers as a CasADi Callback with the exact Jacobian."""
+    import casadi as ca
+    names = [(n, b) for cid in problem.claims for n, _fn, _u, b in MARGINS[cid]]
+    size = len(problem.u0)
+
+    class Jacobian(ca.Callback):
+        def __init__(self) -> None:
+            ca.Callback.__init__(self)
+            self.construct('margin_jacobian', {})
+
+        def get_n_in(self) -> int:
+            return 2
+
+        def get_sparsity_in(self, i: int) -> Any:
+            return ca.Sparsity.dense(size, 1) if i == 0 else ca.Sparsity.dense(len(names), 1)
+
+        def get_sparsity_out(self, i: int) -> Any:
+            return ca.Sparsity.dense(len(names), size)
+
+        def eval(self, arg: Any) -> list[Any]:
+            grads = cached(np.asarray(arg[0]).ravel())[1]
+            return [ca.DM(np.array([grads[n] for n, _b in names]))]
+
+    class Margins(ca.Callback):
+        def __init__(self) -> None:
+            ca.Callback.__init__(self)
+            self.jac: Any = None
+            self.construct('margins', {})
+
+        def get_sparsity_in(self, i: int) -> Any:
+            return ca.Sparsity.dense(size, 1)
+
+        def get_sparsity_out(self, i: int) -> Any:
+            return ca.Sparsity.dense(len(names), 1)
+
+        def eval(self, arg: Any) -> list[Any]:
+            values = cached(np.asarray(arg[0]).ravel())[0]
+            return [ca.DM([values[n] - b for n, b in names])]
+
+        def has_jacobian(self) -> bool:
+            return True
+
+        def get_jacobian(self, name: str, inames: Any, onames: Any, opts: Any) -> Any:
+            self.jac = Jacobian()
+            u, out = ca.MX.sym('u', size), ca.MX.sym('out', len(names))
+            return ca.Function(name, [u, out], [self.jac(u, out)], inames, onames, opts)
+    return Margins()
+
+
+def solve_ipopt(problem: Problem, start: ArrayLike, max_iter: int = 30) -> dict[str, Any]:
+    """IPOPT (CasADi's nlpsol) on the same problem as :func:`solve_from`, for comparison.
+
+    The margins enter as a Callback with the exact Jacobian; the Hessian of the Lagrangian is
+    IPOPT's limited-memory (L-BFGS) approximation, as the margins have no second derivatives
+    here. Returns the same dict as :func:`solve_from`.
+    """
+    import casadi as ca
+    cached = _Cached(problem)
+    before = problem.evaluations
+    margins = _margin_callbacks(problem, cached)
+    u = ca.MX.sym('u', len(problem.u0))
+    nlp = {'x': u, 'f': ca.sumsqr(u - problem.u0), 'g': margins(u)}
+    solver = ca.nlpsol('calibrate', 'ipopt', nlp, {
+        'ipopt.hessian_approximation': 'limited-memory', 'ipopt.max_iter': max_iter,
+        'ipopt.print_level': 0, 'print_time': False, 'ipopt.tol': 1e-6})
+    sol = solver(x0=np.asarray(start, float), lbx=0.0, ubx=1.0, lbg=0.0, ubg=np.inf)
+    stats = solver.stats()
+    x = np.clip(np.asarray(sol['x']).ravel(), 0.0, 1.0)
+    x = np.where(np.abs(x - problem.u0) <= SNAP, problem.u0, x)
+    values, grads = cached(x)
+    return {'u': x, 'margins': values, 'gradients': grads, 'success': bool(stats['success']),
+            'message': str(stats['return_status']), 'iterations': int(stats['iter_count']),
+            'evaluations': problem.evaluations - before, 'distance': problem.distance(x)}

@@ -97,6 +97,7 @@ def _first_point(problem, path):
 
 def _solve_all(problem, count, seed, max_iter, args):
     points = starts(problem, count, seed)
+    before = problem.evaluations
     if getattr(args, 'start', None):
         points[0] = _first_point(problem, args.start)
     if count > 1 and (args.workers or args.scheduler):
@@ -111,6 +112,8 @@ def _solve_all(problem, count, seed, max_iter, args):
                 local.close()
     else:
         results = [solve_from(problem, s, max_iter) for s in points]
+    # a worker's evaluations happen in its copy of the problem: count them from the results
+    problem.evaluations = before + sum(r['evaluations'] for r in results)
 
     def badness(r):
         worst = min(min(r['margins'].values()), 0.0)
