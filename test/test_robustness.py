@@ -409,3 +409,22 @@ def test_full_space_groups_and_incomplete_blocks():
     assert got['b']['ST'] == pytest.approx(0.0, abs=0.02)
     ranked = summary.deciding_parameters(rows, params, ['v_y'], top=2)
     assert [r['parameter'] for r in ranked] == ['a.x1', 'a.x2']
+
+
+def test_every_verdict_has_its_number_and_they_agree(reference):
+    """A sample's value_<id> exists wherever its verdict does and passes the same test.
+
+    The numbers use the checks' nan-aware reductions (a mode absent at some speeds left C9's
+    median NaN, so absent, in every sample before); value_C2_re50 is in every good sample.
+    """
+    tests = {'C1': lambda v: v < 0, 'C4': lambda v: v > 0, 'C6': lambda v: v < 0,
+             'C7': lambda v: v < 0, 'C8': lambda v: v < 0.25, 'C9': lambda v: v >= 0.1}
+    good = [r for r in _rows(reference) if r['status'] == 'ok']
+    assert good
+    for r in good:
+        assert r['value_C2_re50'] != ''
+        for cid, test in tests.items():
+            if r[f'holds_{cid}'] != '':
+                assert r[f'value_{cid}'] != '', (r['sample'], cid)
+                assert test(float(r[f'value_{cid}'])) == (r[f'holds_{cid}'] == 'true'), \
+                    (r['sample'], cid, r[f'value_{cid}'])
