@@ -34,6 +34,8 @@ TYPED_MODULES = (
     'mp3_analysis/__init__.py', 'mp3_analysis/__main__.py', 'mp3_analysis/cli',
     'mp3_analysis/study', 'mp3_analysis/sensitivity',
     'mp3_analysis/nonlinear',
+    'mp3_analysis/robustness',
+    'mp3_analysis/calibration',
 )
 
 

@@ -19,7 +19,8 @@ from numpy.typing import NDArray
 from mp3_analysis.cli.common import SubParsers
 from mp3_analysis.calibration.margins import ALL_CLAIMS, CONSTRAINED
 from mp3_analysis.calibration.problem import VEHICLES, Problem
-from mp3_analysis.calibration.report import margin_text, weave_drivers, write_report
+from mp3_analysis.calibration.report import (margin_text, weave_drivers, write_feasibility,
+                                             write_report)
 from mp3_analysis.calibration.solve import binding, solve_from, starts, study_verdict
 from mp3_analysis.calibration.files import write_files
 from mp3_analysis.robustness import metrics
@@ -62,6 +63,10 @@ def add_parser(sub: SubParsers) -> None:
     p.add_argument('--start', default=None, metavar='JSON',
                    help="continue from the point of an earlier run's calibration.json")
     p.add_argument('--max-iter', type=int, default=30)
+    p.add_argument('--each', action='store_true',
+                   help='also calibrate each constrained claim alone: per claim, feasible '
+                        'within the ranges or not, the nearest pair, the binding bounds '
+                        '(DIR/feasibility.csv and a report section)')
     p.add_argument('--vm', action='store_true',
                    help='CasADi virtual machine (default: compiled when a compiler exists)')
     where = p.add_mutually_exclusive_group()
@@ -98,6 +103,7 @@ def _first_point(problem: Problem, path: str) -> NDArray[np.float64]:
 def _solve_all(problem: Problem, count: int, seed: int, max_iter: int,
                args: argparse.Namespace) -> dict[str, Any]:
     points = starts(problem, count, seed)
+    before = problem.evaluations
     if getattr(args, 'start', None):
         points[0] = _first_point(problem, args.start)
     if count > 1 and (args.workers or args.scheduler):
@@ -113,6 +119,8 @@ def _solve_all(problem: Problem, count: int, seed: int, max_iter: int,
                 local.close()
     else:
         results = [solve_from(problem, s, max_iter=max_iter) for s in points]
+    # a worker's evaluations happen in its copy of the problem: count them from the results
+    problem.evaluations = before + sum(r['evaluations'] for r in results)
 
     def badness(r: Mapping[str, Any]) -> tuple[bool, float, float]:
         worst = min(min(r['margins'].values()), 0.0)
@@ -143,10 +151,33 @@ def run(args: argparse.Namespace) -> int:
     drivers = weave_drivers(problem, grads0)
     summary['explanation'] = explanation(drivers)
     write_report(args.out, summary | {'files': paths}, changes, drivers)
+    if getattr(args, 'each', False):
+        write_feasibility(args.out, _each(constrained, names, compiled, args, nominal_verdict))
     print(f'calibrate: {sum(c["feasible"].startswith("yes") for c in summary["claims"])} of '
           f'{len(claims)} claims met; {len(changes)} numbers changed; report in '
           f'{args.out}/report.md', file=sys.stderr)
     return 0
+
+
+def _each(constrained: Sequence[str], names: Sequence[str], compiled: Any,
+          args: argparse.Namespace, nominal_verdict: Any) -> list[dict[str, Any]]:
+    """Per constrained claim: the calibration of that claim alone (nominal start), its row."""
+    rows = []
+    for cid in constrained:
+        problem = Problem([cid], names, compiled=compiled)
+        nominal, _g = problem.evaluate(problem.u0)
+        best = _solve_all(problem, 1, args.seed, args.max_iter, args)
+        verdict, _found = study_verdict(problem, best['u'])
+        summary = _summary(problem, [cid], [cid], nominal, best, verdict, nominal_verdict, 1)
+        order = np.argsort(-np.abs(best['u'] - problem.u0))
+        moved = [(problem.params[j].name, float(best['u'][j] - problem.u0[j]))
+                 for j in order[:5] if best['u'][j] != problem.u0[j]]
+        rows.append(summary['claims'][0] | {
+            'distance': best['distance'], 'changed': summary['changed'],
+            'evaluations': problem.evaluations, 'moved': moved})
+        print(f"calibrate {cid} alone: {rows[-1]['feasible']} (distance "
+              f"{best['distance']:.3f}, {summary['changed']} numbers)", file=sys.stderr)
+    return rows
 
 
 def weave_crossing(problem: Problem, u: NDArray[np.float64]) -> tuple[float, float] | None:
