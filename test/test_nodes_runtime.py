@@ -323,7 +323,7 @@ def test_rider_input_file_source_starts_when_the_simulator_subscribes(ros_contex
 
 
 def _burst_rig(ctx, executor):
-    """Return (paused simulator, node, its steering_torque publisher), matched."""
+    """Return (paused simulator, node, its steering_torque publisher), matched, one sent."""
     from rclpy.node import Node
     from std_msgs.msg import Float64
 
@@ -335,6 +335,11 @@ def _burst_rig(ctx, executor):
     for n in (sim, helper):
         executor.add_node(n)
     assert spin_until(executor, lambda: pub.get_subscription_count() > 0)
+    # The publisher seeing the subscription does not mean the subscription sees the publisher
+    # (discovery runs both ways): a message sent before that never exists for the simulator,
+    # and no count could know of it. One message taken proves the reader side matched too.
+    pub.publish(Float64(data=0.0))
+    assert spin_until(executor, lambda: sim.received == 1, max_spins=2000, step=0.01)
     return sim, helper, pub
 
 
@@ -345,13 +350,13 @@ def test_an_input_burst_is_queued_not_lost(ros_context, executor):
     burst = 900                   # a 10 kHz source during one 100 Hz publish period is 100
     for i in range(burst):
         pub.publish(Float64(data=0.001 * (i + 1)))
-    assert spin_until(executor, lambda: sim.received >= burst, max_spins=5000, step=0.01)
-    assert sim.received == burst and sim.lost == 0
+    taken = burst + 1             # and _burst_rig's first
+    assert spin_until(executor, lambda: sim.received >= taken, max_spins=5000, step=0.01)
+    assert sim.received == taken and sim.lost == 0
     assert sim.core.u[0] == pytest.approx(0.001 * burst)       # the last one is held
     values = sim.status()[2]
-    assert values['inputs_received'] == str(burst) and values['lost_inputs'] == '0'
+    assert values['inputs_received'] == str(taken) and values['lost_inputs'] == '0'
     _close(executor, sim)
-    helper.destroy_node()
     helper.destroy_node()
 
 
@@ -440,7 +445,7 @@ def test_a_burst_that_overflows_the_queue_counts_what_it_lost(ros_context, execu
     from std_msgs.msg import Float64
 
     sim, helper, pub = _burst_rig(ros_context, executor)
-    sent = 0
+    sent = 1                          # _burst_rig's first message
     for chunk in (800, 1200, 700):    # the 1000-deep queue overflows on the second chunk
         for _ in range(chunk):
             sent += 1

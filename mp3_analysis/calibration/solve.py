@@ -13,6 +13,7 @@ margin gradient points outward) and, to first order, how far past them (in range
 margin would reach zero: |margin| / |gradient over the binding variables|.
 """
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -80,7 +81,7 @@ def solve_from(problem: Problem, start: ArrayLike, max_iter: int = 30,
             'distance': problem.distance(u)}
 
 
-def binding(problem: Problem, result: dict[str, Any]) -> dict[str, dict[str, Any]]:
+def binding(problem: Problem, result: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
     """Per violated margin: the bounds that bind, and whether free directions remain.
 
     A variable binds when it sits at a bound and the margin's gradient there points out of

@@ -11,7 +11,7 @@ import json
 import os
 import sys
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -137,7 +137,7 @@ def run(args: argparse.Namespace) -> int:
     claims = _claims(args.claims)
     names = [n.strip() for n in args.parameters.split(',') if n.strip()] or None
     constrained = [c for c in claims if c in CONSTRAINED]
-    compiled = False if getattr(args, 'vm', False) else 'auto'
+    compiled: bool | Literal['auto'] = False if getattr(args, 'vm', False) else 'auto'
     problem = Problem(constrained, names=names, compiled=compiled)
     nominal, grads0 = problem.evaluate(problem.u0)
     best = _solve_all(problem, args.starts, args.seed, args.max_iter, args)
@@ -159,7 +159,8 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _each(constrained: Sequence[str], names: Sequence[str], compiled: Any,
+def _each(constrained: Sequence[str], names: Sequence[str] | None,
+          compiled: bool | Literal['auto'],
           args: argparse.Namespace, nominal_verdict: Any) -> list[dict[str, Any]]:
     """Per constrained claim: the calibration of that claim alone (nominal start), its row."""
     rows = []

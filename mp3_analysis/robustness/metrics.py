@@ -118,7 +118,7 @@ class _SampleStudy(Study):
 
     def __init__(self, overrides: Mapping[str, Mapping[str, float]], variant: str, grid: Grid,
                  compiled: bool) -> None:
-        self.out, self.quick = None, False
+        self.out, self.quick = '', False       # no files: the checks never write
         self.log: Callable[[str], None] = lambda msg: None
         self.figures: list[tuple[str, str]] = []
         self.results: dict[tuple[Any, ...], Any] = {}
@@ -291,7 +291,7 @@ def _claims(st: _SampleStudy, variant: str) -> dict[str, Any]:
 def _weave_re_at(st: Study, variant: str, name: str, speed: float) -> float:
     """Real part (1/s) of the weave at the straight grid speed nearest ``speed`` (nan if none)."""
     v, z = st.series(name, variant, 'weave')
-    if v is None:
+    if v is None or z is None:
         return math.nan
     return float(z[int(np.argmin(np.abs(np.asarray(v) - speed)))].real)
 
@@ -299,8 +299,9 @@ def _weave_re_at(st: Study, variant: str, name: str, speed: float) -> float:
 def _series(st: Study, variant: str, name: str, mode: str, lo: float, hi: float,
             overrides: Sequence[str] | None = None) -> NDArray[np.complex128]:
     v, z = st.series(name, variant, mode, overrides=overrides)
-    sel = study_claims._in(v, lo, hi)
-    return z[sel]
+    if v is None or z is None:          # never there: an empty series (nan-aware reductions)
+        return np.zeros(0, complex)
+    return z[study_claims._in(v, lo, hi)]
 
 
 def _first(st: Study, name: str, variant: str, mode: str) -> float | None:
@@ -328,6 +329,8 @@ def _freq_gap(st: Study, variant: str, overrides: Sequence[str] | None = None) -
 
 def _c4(st: Study, variant: str) -> float:
     v, _z = st.series('mp3', variant, 'wobble')
+    if v is None:
+        return math.nan
     a = _series(st, variant, 'mp3', 'wobble', 20.0, v[-1])
     b = _series(st, variant, 'scooter_2w', 'wobble', 20.0, v[-1])
     return float(np.nanmin(a.imag - b.imag)) / (2 * math.pi)
@@ -351,7 +354,7 @@ def _distance(st: Study, variant: str, radius: float) -> float | None:
     return float(np.median(dist)) if dist else None
 
 
-_CHECKS: dict[str, Callable[[Study, str], dict[str, Any]]] = {
+_CHECKS: dict[str, Callable[[Study, str], study_claims.ClaimRow]] = {
     'C1': study_claims.c1_weave_3w, 'C2': study_claims.c2_weave_2w,
     'C3': study_claims.c3_wobble_lower, 'C4': study_claims.c4_wobble_frequency,
     'C5': study_claims.c5_damped_wobble, 'C6': study_claims.c6_damping_weave,

@@ -139,8 +139,9 @@ class AnalysisNode(Node):
         except OSError as exc:
             raise InputError(f'cannot write {output}: {exc.strerror}',
                              where="parameter 'output'") from None
+        names = self.list_parameters([], 0).names          # depth 0: every parameter
         self.logger.attach_parameters(self.get_fully_qualified_name(), {
-            name: par.value for name, par in self._parameters.items()})
+            par.name: par.value for par in self.get_parameters(names)})
         self.logger.add_metadata('analysis', {'vehicle': self.vehicle, 'model': self.variant,
                                               'speeds': self.speeds, 'radius': self.radius})
         self.detector = SteadyDetector(window, speed_tol, rate_tol)
