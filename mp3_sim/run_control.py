@@ -38,11 +38,16 @@ from typing import Callable, Optional, Protocol, Sequence
 class Stepped(Protocol):
     """What a run control uses of :class:`mp3_sim.stepper.Stepper`."""
 
-    t: float            #: simulated time (s)
-    stopped: bool       #: True once a stop rule fired (until :meth:`restart`)
+    @property
+    def t(self) -> float:
+        """Simulated time (s)."""
 
-    def advance(self) -> None:
-        """Integrate one publish period."""
+    @property
+    def stopped(self) -> bool:
+        """True once a stop rule fired (until :meth:`restart`)."""
+
+    def advance(self) -> object:
+        """Integrate one publish period (what it returns is not used)."""
 
     def restart(self) -> None:
         """Back to the initial state, a new stamp epoch."""

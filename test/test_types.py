@@ -15,13 +15,11 @@ from conftest import REPO
 
 
 def _core_modules():
-    """Every module and subpackage of mp3_sim and mp3_driver but their ROS nodes (ros/)."""
+    """Every module and subpackage of mp3_sim and mp3_driver, their ROS nodes (ros/) too."""
     out = []
     for package in ('mp3_sim', 'mp3_driver'):
         for name in sorted(os.listdir(os.path.join(REPO, package))):
             path = os.path.join(package, name)
-            if name == 'ros':
-                continue
             if name.endswith('.py') or os.path.isfile(os.path.join(REPO, path, '__init__.py')):
                 out.append(path)
     return tuple(out)
@@ -36,6 +34,7 @@ TYPED_MODULES = (
     'mp3_analysis/nonlinear',
     'mp3_analysis/robustness',
     'mp3_analysis/calibration',
+    'mp3_analysis/ros',
 )
 
 
@@ -71,7 +70,9 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
         'from mp3_analysis.cli.common import parse_radius\n'
         'parse_radius(13.0)\n'
         'from mp3_analysis.study import run_study\n'
-        "run_study('results', True)\n", encoding='utf-8')
+        "run_study('results', True)\n"
+        'from mp3_sim.ros.simulator_diagnostics import diagnostic_array\n'
+        "diagnostic_array('sim', 'mp3', '2', 'stopped', {}, None)\n", encoding='utf-8')
     env = dict(os.environ, MYPYPATH=REPO)
     res = subprocess.run([sys.executable, '-m', 'mypy', '--cache-dir', CACHE, '--config-file',
                           os.path.join(REPO, 'pyproject.toml'), str(scratch)],
@@ -90,3 +91,5 @@ def test_a_wrong_argument_type_fails_mypy(tmp_path):
     # study's options past the output folder given by position
     assert 'wrong_call.py:13: error: Argument 1 to "parse_radius"' in res.stdout, res.stdout
     assert 'wrong_call.py:15: error: Too many positional arguments' in res.stdout, res.stdout
+    # the ROS nodes (ros/): a diagnostic level given as a string
+    assert 'wrong_call.py:17: error: Argument 3 to "diagnostic_array"' in res.stdout, res.stdout

@@ -34,6 +34,7 @@ Parameters (``config/ros/analysis.yaml``): ``vehicle``, ``model`` (recorded as m
 
 import collections
 import math
+from typing import Any, Sequence
 
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
@@ -42,6 +43,7 @@ from mp3_stability_interfaces.srv import Linearize
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
+from rclpy.task import Future
 from sensor_msgs.msg import JointState
 
 from mp3_analysis.recording.mcap_log import McapLogger
@@ -61,16 +63,19 @@ RESULT_TYPE = 'mp3_stability_interfaces/msg/ModalAnalysis'
 class SteadyDetector:
     """Residual test on joint states: speed and angular rates steady over a time window."""
 
-    def __init__(self, window, speed_tol, rate_tol):
+    def __init__(self, window: float, speed_tol: float, rate_tol: float) -> None:
         """``window`` (s), ``speed_tol`` (m/s), ``rate_tol`` (rad/s)."""
         self.window, self.speed_tol, self.rate_tol = window, speed_tol, rate_tol
-        self.samples = collections.deque()
+        # (t s, speed m/s, the angular rates rad/s)
+        self.samples: collections.deque[tuple[float, float, tuple[float, ...]]] = \
+            collections.deque()
 
-    def clear(self):
+    def clear(self) -> None:
         """Forget the samples (a new target)."""
         self.samples.clear()
 
-    def add(self, t, names, velocity, speed=None):
+    def add(self, t: float, names: Sequence[str], velocity: Sequence[float],
+            speed: float | None = None) -> None:
         """Add a joint-state sample at time ``t`` (s).
 
         ``speed`` (m/s) is the base's, from ``odom``, when the joint states leave the floating
@@ -87,7 +92,7 @@ class SteadyDetector:
         while self.samples and self.samples[0][0] < t - 2 * self.window:
             self.samples.popleft()
 
-    def steady(self, target):
+    def steady(self, target: float) -> bool:
         """Return True when the last ``window`` s are steady at ``target`` speed (m/s)."""
         if not self.samples:
             return False
@@ -112,7 +117,7 @@ class AnalysisNode(Node):
 
     NODE_NAME = 'analysis'
 
-    def __init__(self, **kwargs):
+    def __init__(self, **kwargs: Any) -> None:
         """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
         kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
         super().__init__(self.NODE_NAME, **kwargs)
@@ -144,17 +149,18 @@ class AnalysisNode(Node):
         self.logger.add_metadata('analysis', {'vehicle': self.vehicle, 'model': self.variant,
                                               'speeds': self.speeds, 'radius': self.radius})
         self.detector = SteadyDetector(window, speed_tol, rate_tol)
-        self.results = []
+        self.results: list[ModalAnalysis] = []
         self.finished = False
         self.index = 0                # speed being analysed
-        self.pending = None           # linearize future
-        self.t_start = None           # node-clock time the current target was set (s)
+        self.pending: Future | None = None     # linearize future
+        self.t_start: float | None = None      # node-clock time the current target was set (s)
         ns = self.get_namespace().rstrip('/')
         self.eigen_topic = f'{ns}/analysis/eigen'
-        self.recorders = {}
+        self.recorders: dict[str, TopicRecorder] = {}
         self.cmd_pub = self.create_publisher(Twist, 'driver/command', 10)
         self.create_subscription(JointState, 'joint_states', self.on_joints, STATE_QOS)
-        self.base = None              # (speed m/s, yaw rate rad/s) of the latest odom
+        # (speed m/s, yaw rate rad/s) of the latest odom
+        self.base: tuple[float, float] | None = None
         self.create_subscription(Odometry, 'odom', self.on_odom, STATE_QOS)
         self.result_pub = self.create_publisher(ModalAnalysis, 'analysis/eigen', RESULT_QOS)
         self.client = self.create_client(Linearize, 'simulator/linearize')
@@ -167,11 +173,11 @@ class AnalysisNode(Node):
         self.get_logger().info(f'analysis: {len(self.speeds)} speeds, radius '
                                f'{self.radius or "straight"}, into {output}')
 
-    def _now(self):
+    def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
 
     # --- recording ------------------------------------------------------------------------
-    def discover(self):
+    def discover(self) -> None:
         """Record every topic under the namespace, /clock and /diagnostics (once each)."""
         if self.logger.closed:
             return
@@ -188,11 +194,11 @@ class AnalysisNode(Node):
 
     # --- sweep ------------------------------------------------------------------------------
     @property
-    def target(self):
+    def target(self) -> float | None:
         """Current target speed (m/s), or None when done."""
         return self.speeds[self.index] if self.index < len(self.speeds) else None
 
-    def send_command(self):
+    def send_command(self) -> None:
         """(Re-)send the current target to the virtual driver."""
         if self.target is None:
             return
@@ -201,12 +207,12 @@ class AnalysisNode(Node):
         msg.angular.z = 0.0 if self.radius == 0 else 1.0 / self.radius
         self.cmd_pub.publish(msg)
 
-    def on_odom(self, msg):
+    def on_odom(self, msg: Odometry) -> None:
         """Keep the base's speed (m/s) and yaw rate (rad/s)."""
         twist = msg.twist.twist
         self.base = (math.hypot(twist.linear.x, twist.linear.y), twist.angular.z)
 
-    def on_joints(self, msg):
+    def on_joints(self, msg: JointState) -> None:
         """Feed the steady-state test; linearize when steady (or after the timeout)."""
         if self.target is None or self.pending is not None:
             return
@@ -230,10 +236,11 @@ class AnalysisNode(Node):
             self.pending = self.client.call_async(Linearize.Request(current_state=True))
             self.pending.add_done_callback(lambda f, s=steady: self.on_linearized(f, s))
 
-    def on_linearized(self, future, steady):
+    def on_linearized(self, future: Future, steady: bool) -> None:
         """Publish and record one result, then move to the next speed."""
         resp = future.result()
         target = self.target
+        assert target is not None, 'linearize is called for a target only (on_joints)'
         if resp is not None and resp.success:
             msg = resp.analysis
         else:
@@ -263,7 +270,7 @@ class AnalysisNode(Node):
         else:
             self.send_command()
 
-    def close(self):
+    def close(self) -> None:
         """Stop recording and close the MCAP file (called before the node is destroyed)."""
         for timer in (self._discover_timer, self._cmd_timer):
             self.destroy_timer(timer)
@@ -272,7 +279,7 @@ class AnalysisNode(Node):
         self.logger.close()
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     """Entry point of ``ros2 run mp3_stability analysis``."""
     return run(AnalysisNode, argv)
 

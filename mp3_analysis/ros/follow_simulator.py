@@ -15,22 +15,29 @@ from __future__ import annotations
 from typing import Callable
 
 from rclpy.parameter import parameter_value_to_python
+from rclpy.node import Node
 from rclpy.parameter_client import AsyncParameterClient
+from rclpy.task import Future
 from std_msgs.msg import String
 
 from mp3_sim.ros.node_common import LATCHED_QOS
 
+
 class SimulatorFollower:
     """The simulator's (vehicle, overrides, model), fetched again when they may change."""
 
-    def __init__(self, node, simulator: str, on_config: Callable[[str, list, str], None],
-                 period: float = 0.5):
+    def __init__(self, node: Node, simulator: str,
+                 on_config: Callable[[str, list[str], str], None],
+                 period: float = 0.5) -> None:
         """Watch the simulator node ``simulator`` (relative names: the node's namespace)."""
         self.node = node
         self.on_config = on_config
         self.client = AsyncParameterClient(node, simulator)
-        self.config = None               # the last (vehicle, overrides, model) handed on
-        self._wanted, self._pending, self._urdf = True, None, None
+        # the last (vehicle, overrides, model) handed on
+        self.config: tuple[str, list[str], str] | None = None
+        self._wanted = True
+        self._pending: Future | None = None
+        self._urdf: str | None = None
         node.create_subscription(String, '/robot_description', self._on_description,
                                  LATCHED_QOS)
         self._timer = node.create_timer(period, self.poll)
@@ -45,7 +52,7 @@ class SimulatorFollower:
             self._pending = self.client.get_parameters(['vehicle', 'model'])
             self._pending.add_done_callback(self._on_vehicle_and_model)
 
-    def _on_vehicle_and_model(self, future) -> None:
+    def _on_vehicle_and_model(self, future: Future) -> None:
         resp = future.result()
         values = [parameter_value_to_python(v) for v in resp.values] if resp else []
         if len(values) != 2 or not all(values):
@@ -57,7 +64,7 @@ class SimulatorFollower:
         self._pending.add_done_callback(
             lambda f, v=values: self._on_overrides(f, str(v[0]), str(v[1])))
 
-    def _on_overrides(self, future, vehicle: str, model: str) -> None:
+    def _on_overrides(self, future: Future, vehicle: str, model: str) -> None:
         self._pending = None
         resp = future.result()
         values = [parameter_value_to_python(v) for v in resp.values] if resp else []
@@ -68,7 +75,7 @@ class SimulatorFollower:
             self.config = config
             self.on_config(*config)
 
-    def _on_description(self, msg) -> None:
+    def _on_description(self, msg: String) -> None:
         if msg.data != self._urdf:       # a (re)started simulator: maybe another model
             self._urdf = msg.data
             self._wanted = True

@@ -36,6 +36,7 @@ Parameters: ``vehicle`` ('' = the simulator's), ``overrides`` (with an explicit 
 """
 
 import math
+from typing import Any, Sequence, TypedDict
 
 import foxglove
 from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
@@ -43,6 +44,7 @@ from foxglove.messages import (Color, CubePrimitive, CylinderPrimitive, FrameTra
                                FrameTransforms, Pose, Quaternion, SceneEntity, SceneUpdate,
                                Timestamp, Vector3)
 import numpy as np
+from numpy.typing import NDArray
 from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray
 
@@ -54,7 +56,7 @@ from mp3_sim.net import wide_bind_warning
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, one_of, Params, positive,
                                      run, STATE_QOS)
 from mp3_sim.vehicle_params import load_vehicle
-from mp3_sim.visual import body_shapes, body_transforms
+from mp3_sim.visual import body_shapes, body_transforms, Shape
 
 FLOAT64_SCHEMA = {'title': 'std_msgs/msg/Float64', 'type': 'object',
                   'properties': {'data': {'type': 'number'}}}
@@ -63,34 +65,42 @@ BODY_COLOR = Color(r=0.55, g=0.6, b=0.7, a=0.85)
 WHEEL_COLOR = Color(r=0.12, g=0.12, b=0.12, a=1.0)
 
 
-def _timestamp(t):
+class ExplicitConfig(TypedDict):
+    """The bridge's own ``vehicle``, ``overrides`` and ``model`` ('' and []: the simulator's)."""
+
+    vehicle: str
+    overrides: list[str]
+    model: str
+
+
+def _timestamp(t: float) -> Timestamp:
     ns = int(round(t * 1e9))
     return Timestamp(sec=ns // 1_000_000_000, nsec=ns % 1_000_000_000)
 
 
-def _vector(v):
+def _vector(v: Sequence[float] | NDArray[np.float64]) -> Vector3:
     return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
 
 
-def _quat(q):
+def _quat(q: Sequence[float] | NDArray[np.float64]) -> Quaternion:
     return Quaternion(x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3]))
 
 
-def scene_entities(shapes, stamp):
+def scene_entities(shapes: Sequence[Shape], stamp: Timestamp) -> list[SceneEntity]:
     """Return one frame-locked :class:`SceneEntity` per :class:`mp3_sim.visual.Shape`."""
     out = []
     for shape in shapes:
         pose = Pose(position=_vector(shape.translation), orientation=_quat(shape.rotation))
-        prim = {}
+        cylinders: list[CylinderPrimitive] | None = None
+        cubes: list[CubePrimitive] | None = None
         if shape.kind == 'cylinder':
-            prim['cylinders'] = [CylinderPrimitive(pose=pose, size=_vector(shape.size),
-                                                   bottom_scale=1.0, top_scale=1.0,
-                                                   color=WHEEL_COLOR)]
+            cylinders = [CylinderPrimitive(pose=pose, size=_vector(shape.size),
+                                           bottom_scale=1.0, top_scale=1.0,
+                                           color=WHEEL_COLOR)]
         else:
-            prim['cubes'] = [CubePrimitive(pose=pose, size=_vector(shape.size),
-                                           color=BODY_COLOR)]
+            cubes = [CubePrimitive(pose=pose, size=_vector(shape.size), color=BODY_COLOR)]
         out.append(SceneEntity(timestamp=stamp, frame_id=shape.body, id=shape.body,
-                               frame_locked=True, **prim))
+                               frame_locked=True, cylinders=cylinders, cubes=cubes))
     return out
 
 
@@ -99,12 +109,12 @@ class FoxgloveNode(Node):
 
     NODE_NAME = 'foxglove'
 
-    def __init__(self, **kwargs):
+    def __init__(self, **kwargs: Any) -> None:
         """Create the node and start the server (``kwargs`` go to rclpy's Node)."""
         kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
         super().__init__(self.NODE_NAME, **kwargs)
         p = Params(self)
-        self.explicit = {
+        self.explicit: ExplicitConfig = {
             'vehicle': p.get('vehicle', '', str, accepted="'' (the simulator's), a vehicle name "
                              'or path'),
             'overrides': p.get('overrides', [], 'str_list'),
@@ -115,7 +125,10 @@ class FoxgloveNode(Node):
         port = p.get('port', 8765, int, lambda x: 0 <= x <= 65535, '0 .. 65535')
         rate = p.get('rate', 30.0, float, positive, '> 0 Hz')
         p.check_unknown()
-        self.model, self._names, self.follower = None, None, None
+        self.model: Model | None = None
+        self._names: list[str] | None = None
+        self.follower: SimulatorFollower | None = None
+        self.state: NDArray[np.float64] | None = None
         if self.explicit['vehicle'] and self.explicit['model']:
             self.configure(self.explicit['vehicle'], [], self.explicit['model'])
         else:
@@ -129,7 +142,8 @@ class FoxgloveNode(Node):
         self.scene_channel = SceneUpdateChannel('/scene')
         self.plot_channels = {topic: foxglove.Channel(topic, schema=FLOAT64_SCHEMA)
                               for topic in list(PLOTS) + [TORQUE_TOPIC]}
-        self.state, self.torque, self.sent = None, 0.0, 0
+        self.state = None
+        self.torque, self.sent = 0.0, 0
         self._scene_every = max(1, int(round(rate)))     # ticks between scene updates
         self.create_subscription(Float64MultiArray, 'model_state', self.on_state, STATE_QOS)
         self.create_subscription(Float64, 'steering_torque', self.on_torque, INPUT_QOS)
@@ -138,7 +152,7 @@ class FoxgloveNode(Node):
                                + (self.model.name if self.model is not None else
                                   f"the model of '{simulator}' (when it runs)"))
 
-    def configure(self, vehicle, overrides, variant):
+    def configure(self, vehicle: str, overrides: list[str], variant: str) -> None:
         """Build the model drawn from the simulator's configuration (explicit parameters win).
 
         ``vehicle``, ``overrides`` and ``variant`` are the simulator's; the bridge's own
@@ -155,7 +169,7 @@ class FoxgloveNode(Node):
         self.get_logger().info(f'foxglove: drawing {vehicle} {self.model.name}'
                                + (f' ({", ".join(overrides)})' if overrides else ''))
 
-    def on_state(self, msg):
+    def on_state(self, msg: Float64MultiArray) -> None:
         """Keep the latest augmented state (refused when its names are not the model's)."""
         label = msg.layout.dim[0].label if msg.layout.dim else ''
         if self._names is None:
@@ -171,15 +185,17 @@ class FoxgloveNode(Node):
             return
         self.state = np.array(msg.data, float)
 
-    def on_torque(self, msg):
+    def on_torque(self, msg: Float64) -> None:
         """Keep the latest steering torque (N m)."""
         if math.isfinite(msg.data):
             self.torque = float(msg.data)
 
-    def tick(self):
+    def tick(self) -> None:
         """Send the transforms, the scene and the plot values of the latest state."""
         state, self.state = self.state, None
-        if state is None or self.model is None or not np.all(np.isfinite(state)):
+        names = self._names         # set with the model (configure)
+        if (state is None or self.model is None or names is None
+                or not np.all(np.isfinite(state))):
             return
         t = self.get_clock().now().nanoseconds * 1e-9
         stamp = _timestamp(t)
@@ -190,23 +206,25 @@ class FoxgloveNode(Node):
         self.tf_channel.log(FrameTransforms(transforms=frames))
         if self.sent % self._scene_every == 0:
             self.scene_channel.log(SceneUpdate(entities=scene_entities(self.shapes, stamp)))
-        named = dict(zip(self._names, (float(v) for v in state)))
+        named = dict(zip(names, (float(v) for v in state)))
         for topic, value in PLOTS.items():
             self.plot_channels[topic].log({'data': value(named)})
         self.plot_channels[TORQUE_TOPIC].log({'data': self.torque})
         self.sent += 1
 
-    def close(self):
+    def close(self) -> None:
         """Stop the timer, the channels and the server."""
         self.destroy_timer(self._timer)
         if self.follower is not None:
             self.follower.close()
-        for channel in [self.tf_channel, self.scene_channel, *self.plot_channels.values()]:
+        channels: list[FrameTransformsChannel | SceneUpdateChannel | foxglove.Channel] = [
+            self.tf_channel, self.scene_channel, *self.plot_channels.values()]
+        for channel in channels:
             channel.close()
         self.server.stop()
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     """Entry point of ``ros2 run mp3_stability foxglove``."""
     return run(FoxgloveNode, argv)
 

@@ -10,15 +10,19 @@ outer layer.
 
 import functools
 import struct
+from typing import Iterable, Mapping
 
+from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
+from rclpy.subscription import Subscription
+from rclpy.timer import Timer
 
 from mp3_analysis.recording.mcap_log import McapLogger, message_definition
 from mp3_sim.ros.node_common import message_class
 
 
-def ros_type_name(msg_or_class):
+def ros_type_name(msg_or_class: object) -> str:
     """Return the ROS type name ``pkg/msg/Type`` of a generated message instance or class."""
     cls = msg_or_class if isinstance(msg_or_class, type) else type(msg_or_class)
     parts = cls.__module__.split('.')
@@ -33,7 +37,7 @@ STAMP_WINDOW_NS = 10_000_000_000
 
 
 @functools.lru_cache(maxsize=None)
-def starts_with_stamp(type_name):
+def starts_with_stamp(type_name: str) -> bool:
     """Return True when the first field of ``pkg/msg/Type`` is a Header or a Time.
 
     Such a message's CDR bytes hold the stamp (int32 sec, uint32 nanosec) right after the
@@ -48,7 +52,7 @@ def starts_with_stamp(type_name):
     return False
 
 
-def log_time_ns(type_name, data, now_ns):
+def log_time_ns(type_name: str, data: bytes, now_ns: int) -> int:
     """Log time (ns) of CDR bytes ``data`` received at ``now_ns`` on the recorder's clock.
 
     The message's stamp where :func:`starts_with_stamp` and the stamp is within
@@ -66,7 +70,8 @@ def log_time_ns(type_name, data, now_ns):
 class RosMcapLogger(McapLogger):
     """A :class:`~mp3_analysis.recording.mcap_log.McapLogger` that also writes rclpy messages."""
 
-    def write_ros(self, topic, msg, log_time_ns, publish_time_ns=None):
+    def write_ros(self, topic: str, msg: object, log_time_ns: int,
+                  publish_time_ns: int | None = None) -> None:
         """Serialize the rclpy message ``msg`` (CDR) and write it on ``topic`` (time in ns)."""
         self.write_ros_raw(topic, ros_type_name(msg), serialize_message(msg), log_time_ns,
                            publish_time_ns)
@@ -86,23 +91,25 @@ class TopicRecorder:
     a name to a ``pkg/msg/Type`` to subscribe at once.
     """
 
-    def __init__(self, node, logger, topics, types=None, qos_depth=100, discovery_period=1.0):
+    def __init__(self, node: Node, logger: McapLogger, topics: Iterable[str],
+                 types: Mapping[str, str] | None = None, qos_depth: int = 100,
+                 discovery_period: float = 1.0) -> None:
         """Start recording; ``discovery_period`` in s (0 disables the graph polling)."""
         self.node = node
         self.logger = logger
         self.qos_depth = int(qos_depth)
-        self.counts = {}
-        self._subs = {}
+        self.counts: dict[str, int] = {}
+        self._subs: dict[str, Subscription] = {}
         self._wanted = [node.resolve_topic_name(t) for t in topics]
         self._types = {node.resolve_topic_name(k): v for k, v in (types or {}).items()}
         for topic, type_name in list(self._types.items()):
             self._subscribe(topic, type_name)
-        self._timer = None
+        self._timer: Timer | None = None
         if discovery_period and discovery_period > 0:
             self._timer = node.create_timer(float(discovery_period), self.discover)
         self.discover()
 
-    def discover(self):
+    def discover(self) -> int:
         """Subscribe to every wanted topic whose type the graph now knows; return how many."""
         known = dict(self.node.get_topic_names_and_types())
         for topic in self._wanted:
@@ -110,7 +117,7 @@ class TopicRecorder:
                 self._subscribe(topic, known[topic][0])
         return len(self._subs)
 
-    def _subscribe(self, topic, type_name):
+    def _subscribe(self, topic: str, type_name: str) -> None:
         if topic in self._subs:
             return
         cls = message_class(type_name)
@@ -118,7 +125,7 @@ class TopicRecorder:
         self.logger.ros_channel(topic, full)
         self.counts[topic] = 0
 
-        def callback(data, topic=topic, full=full):
+        def callback(data: bytes, topic: str = topic, full: str = full) -> None:
             if self.logger.closed:
                 return
             now = self.node.get_clock().now().nanoseconds
@@ -128,7 +135,7 @@ class TopicRecorder:
         self._subs[topic] = self.node.create_subscription(cls, topic, callback,
                                                           self._qos(topic), raw=True)
 
-    def _qos(self, topic):
+    def _qos(self, topic: str) -> QoSProfile:
         """Return keep-last ``qos_depth``: reliable when every publisher is, else best effort.
 
         Best effort matches reliable and best-effort publishers alike, so a topic whose
@@ -146,11 +153,11 @@ class TopicRecorder:
                           else DurabilityPolicy.VOLATILE)
 
     @property
-    def topics(self):
+    def topics(self) -> list[str]:
         """The topics subscribed so far."""
         return sorted(self._subs)
 
-    def stop(self):
+    def stop(self) -> None:
         """Destroy the subscriptions and the discovery timer (the logger stays open)."""
         for sub in self._subs.values():
             self.node.destroy_subscription(sub)

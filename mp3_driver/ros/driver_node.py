@@ -44,14 +44,16 @@ speed-reference ramp; 0 = step), ``max_lean`` (rad).
 """
 
 import math
+from typing import Any, Sequence
 
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist, WrenchStamped
 from nav_msgs.msg import Odometry
 import numpy as np
+from numpy.typing import NDArray
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64, Float64MultiArray
+from std_msgs.msg import Float64, Float64MultiArray, Header
 
 from mp3_driver.controller import lean_limited_speed, MAX_LEAN, VirtualDriver
 from mp3_sim.model import Model, VARIANTS
@@ -59,8 +61,13 @@ from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, LATCHED_QOS, 
                                      run, STATE_QOS)
 from mp3_sim.vehicle_params import load_vehicle
 
+#: A planar pose (x m, y m, psi rad).
+Pose = tuple[float, float, float]
+#: The floating base from odometry: (x, y, yaw, u, v, r) (m, rad, body-frame m/s, rad/s).
+Base = tuple[float, float, float, float, float, float]
 
-def _radius(curvature_or_zero_radius, is_curvature):
+
+def _radius(curvature_or_zero_radius: float, is_curvature: bool) -> float:
     """Path radius (m, inf straight) from a curvature (1/m) or a radius (m, 0 straight)."""
     v = float(curvature_or_zero_radius)
     if v == 0 or not math.isfinite(v):
@@ -71,19 +78,21 @@ def _radius(curvature_or_zero_radius, is_curvature):
 class StateBuilder:
     """Rebuild the model state vector (order ``model.state_names``) from joint states."""
 
-    def __init__(self, model):
+    def __init__(self, model: Model) -> None:
         """Bind to ``model`` (a :class:`mp3_sim.model.Model`)."""
         self.model = model
         self.names = list(model.state_names)
-        self.extra = {}          # name -> value from model_state (slip states)
+        self.extra: dict[str, float] = {}    # name -> value from model_state (slip states)
 
-    def take_model_state(self, labels, data):
+    def take_model_state(self, labels: Sequence[str], data: Sequence[float]) -> None:
         """Store the states that joint_states lacks, from a ``model_state`` message."""
         for n, v in zip(labels, data):
             if n in self.names:
                 self.extra[n] = float(v)
 
-    def build(self, names, position, velocity, base=None):
+    def build(self, names: Sequence[str], position: Sequence[float],
+              velocity: Sequence[float],
+              base: Base | None = None) -> tuple[Pose, NDArray[np.float64]]:
         """Return (pose (x, y, psi), model state x) from joint-state arrays.
 
         ``base`` = (x, y, psi, u, v, r) (m, rad, body-frame m/s, rad/s), from odometry, when
@@ -114,7 +123,7 @@ class StateBuilder:
         return (float(pos.get('x', 0.0)), float(pos.get('y', 0.0)), psi), x
 
 
-def odom_base(msg):
+def odom_base(msg: Odometry) -> Base:
     """(x, y, yaw, u, v, r) of a nav_msgs/Odometry (yaw of the yaw-then-roll quaternion)."""
     o = msg.pose.pose.orientation
     yaw = math.atan2(2.0 * (o.w * o.z + o.x * o.y), 1.0 - 2.0 * (o.y * o.y + o.z * o.z))
@@ -123,11 +132,11 @@ def odom_base(msg):
             tw.linear.y, tw.angular.z)
 
 
-def _stamp_ns(header):
+def _stamp_ns(header: Header) -> int:
     return header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
 
 
-def _in_frame(pose, anchor):
+def _in_frame(pose: Pose, anchor: Pose) -> Pose:
     """``pose`` (x, y, psi) expressed in the frame of ``anchor`` (x, y, psi)."""
     dx, dy = pose[0] - anchor[0], pose[1] - anchor[1]
     c, s = math.cos(anchor[2]), math.sin(anchor[2])
@@ -139,7 +148,7 @@ class DriverNode(Node):
 
     NODE_NAME = 'virtual_driver'
 
-    def __init__(self, **kwargs):
+    def __init__(self, **kwargs: Any) -> None:
         """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
         kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
         super().__init__(self.NODE_NAME, **kwargs)
@@ -151,15 +160,18 @@ class DriverNode(Node):
         self.builder = StateBuilder(model)
         self.max_lean = cfg['max_lean']
         self.driver = VirtualDriver(model)
-        self.state = None           # (pose, x, stamp ns) of the latest joint_states
-        self.anchor = None          # pose the path is anchored at
+        # (pose, x, stamp ns) of the latest joint_states
+        self.state: tuple[Pose, NDArray[np.float64], int] | None = None
+        self.anchor: Pose | None = None     # pose the path is anchored at
         self.driver.set_target(acceleration=cfg['acceleration'])
         self.set_target(cfg['speed'], _radius(cfg['radius'], False))
-        self.sim_state = None       # the simulator's run state (sim_status), None: unknown
-        self.resets = None
+        # the simulator's run state (sim_status), None: unknown
+        self.sim_state: str | None = None
+        self.resets: str | None = None
         self.commands = 0
         self.last = (math.nan, math.nan)
-        self._joints = self._odom = None     # latest joint_states, (stamp, base) of odom
+        self._joints: JointState | None = None         # the latest joint_states
+        self._odom: tuple[int, Base] | None = None     # (stamp, base) of the latest odom
         self.create_subscription(JointState, 'joint_states', self.on_joints, STATE_QOS)
         self.create_subscription(Odometry, 'odom', self.on_odom, STATE_QOS)
         self.create_subscription(Float64MultiArray, 'model_state', self.on_model_state,
@@ -179,7 +191,7 @@ class DriverNode(Node):
             f'{f"{self.rate:g} Hz" if self.rate else "answering every state"}')
 
     @staticmethod
-    def _read_parameters(p):
+    def _read_parameters(p: Params) -> dict[str, Any]:
         """Declare and check every parameter; return {name: value}."""
         return {
             'vehicle': p.get('vehicle', 'mp3', str, bool, 'a vehicle name or path'),
@@ -198,7 +210,7 @@ class DriverNode(Node):
                               accepted='0.05 .. 1.5 rad', live=True),
         }
 
-    def apply_parameter(self, name, value):
+    def apply_parameter(self, name: str, value: Any) -> None:
         """Apply an accepted change of a live parameter."""
         if name == 'speed':
             self.set_target(value, self.driver.radius)
@@ -210,7 +222,7 @@ class DriverNode(Node):
             self.max_lean = value
             self.set_target(self.driver.target_speed, self.driver.radius)
 
-    def set_target(self, speed, radius):
+    def set_target(self, speed: float, radius: float) -> None:
         """Set the target, the speed clamped to the lean limit (with a warning); re-anchor."""
         limit = lean_limited_speed(radius, self.driver.g, self.max_lean)
         if speed > limit:
@@ -224,18 +236,18 @@ class DriverNode(Node):
             self.anchor = self.state[0]
         self.driver.set_target(speed=speed, radius=radius)
 
-    def on_joints(self, msg):
+    def on_joints(self, msg: JointState) -> None:
         """Take the simulator's joint states; with ``rate`` 0, answer them."""
         self._joints = msg
         self._take_state(_stamp_ns(msg.header), answer_again=True)
 
-    def on_odom(self, msg):
+    def on_odom(self, msg: Odometry) -> None:
         """Take the floating base from odometry (used when joint_states lacks it)."""
         self._odom = (_stamp_ns(msg.header), odom_base(msg))
         if self._joints is not None and not {'x', 'y', 'psi'} <= set(self._joints.name):
             self._take_state(self._odom[0], answer_again=False)
 
-    def _take_state(self, stamp, answer_again):
+    def _take_state(self, stamp: int, answer_again: bool) -> None:
         """Rebuild the state stamped ``stamp`` once its parts are in; answer it (``rate`` 0).
 
         The floating base comes from joint_states when it carries x, y, psi, else from the
@@ -259,12 +271,12 @@ class DriverNode(Node):
         if not self.rate:
             self.answer(stamp * 1e-9)
 
-    def on_model_state(self, msg):
+    def on_model_state(self, msg: Float64MultiArray) -> None:
         """Take the slip states from the simulator's augmented state."""
         labels = msg.layout.dim[0].label.split(',') if msg.layout.dim else []
         self.builder.take_model_state(labels, msg.data)
 
-    def on_sim_status(self, msg):
+    def on_sim_status(self, msg: DiagnosticArray) -> None:
         """Freeze while the simulator is paused or stopped; clear the loops after a reset."""
         if not msg.status:
             return
@@ -279,7 +291,7 @@ class DriverNode(Node):
             self.driver.hold()
         self.sim_state = st.message
 
-    def on_command(self, msg):
+    def on_command(self, msg: Twist) -> None:
         """Take a target: linear.x speed (m/s), angular.z curvature (1/m, 0 straight)."""
         speed, k = float(msg.linear.x), float(msg.angular.z)
         if not (math.isfinite(speed) and math.isfinite(k)) or speed < 0:
@@ -292,18 +304,19 @@ class DriverNode(Node):
             self.get_logger().info(f'target {self.driver.target_speed:g} m/s, '
                                    f'radius {radius:g} m')
 
-    def tick(self):
+    def tick(self) -> tuple[float, float] | None:
         """Timer (``rate`` > 0): answer the latest state at the node clock's time."""
         return self.answer(self.get_clock().now().nanoseconds * 1e-9)
 
-    def answer(self, t):
+    def answer(self, t: float) -> tuple[float, float] | None:
         """Publish the command for the latest state at controller time ``t`` (s); return it.
 
         Nothing is sent (and nothing integrates) before a state or while the simulator is
         paused or stopped.
         """
-        if self.state is None or self.sim_state in ('paused', 'stopped'):
-            return None
+        if (self.state is None or self.anchor is None
+                or self.sim_state in ('paused', 'stopped')):
+            return None      # (no anchor: after a reset, until the next state re-anchors)
         pose, x, stamp = self.state
         tau, force = self.driver.command(t, _in_frame(pose, self.anchor), x)
         if math.isfinite(tau) and math.isfinite(force):
@@ -318,13 +331,13 @@ class DriverNode(Node):
             self.last = (tau, force)
         return tau, force
 
-    def close(self):
+    def close(self) -> None:
         """Stop the timer (called before the node is destroyed)."""
         if self._timer is not None:
             self.destroy_timer(self._timer)
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     """Entry point of ``ros2 run mp3_stability virtual_driver``."""
     return run(DriverNode, argv)
 

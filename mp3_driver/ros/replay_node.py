@@ -35,9 +35,11 @@ this node may itself be publishing.
 
 import gc
 import time
+from typing import Any
 
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock as ClockMsg
 
 from mp3_driver.replay import parse_remaps, Player
@@ -46,7 +48,7 @@ from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, message_class, non_negat
                                      positive, run)
 
 
-def _installed(type_name):
+def _installed(type_name: str) -> bool:
     """Return True when the Python class of ``pkg/msg/Type`` can be imported."""
     try:
         message_class(type_name)
@@ -60,7 +62,7 @@ class ReplayNode(Node):
 
     NODE_NAME = 'replay'
 
-    def __init__(self, **kwargs):
+    def __init__(self, **kwargs: Any) -> None:
         """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
         kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
         super().__init__(self.NODE_NAME, **kwargs)
@@ -88,14 +90,15 @@ class ReplayNode(Node):
                 self.player = Player(path, [t for t in self.player.topics if t not in missing],
                                      remap=remap, rate=rate, loop=loop)
         self.player.prepare()        # the file opened and read before the clock starts
-        self.pubs = {}
+        self.pubs: dict[str, Publisher] = {}
         for topic, type_name in sorted(self.player.publications.items()):
             self.pubs[topic] = self.create_publisher(message_class(type_name), topic, depth)
-        self.clock_pub = None
+        self.clock_pub: Publisher | None = None
         if self.publish_clock:
             self._clock_msg = ClockMsg
             self.clock_pub = self.create_publisher(ClockMsg, '/clock', 10)
         self.finished = False
+        self._finished_at: int | None = None     # steady time (ns) the player finished at
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._timer = self.create_timer(period, self.tick, clock=self._steady)
         # Whatever is alive now (modules, the node, rclpy) lives to the end: frozen out of the
@@ -107,17 +110,19 @@ class ReplayNode(Node):
             f'replaying {path} ({len(self.pubs)} topics, rate {rate:g}'
             f'{", looping" if loop else ""})')
 
-    def ready(self):
+    def ready(self) -> bool:
         """Return True when every publisher has ``wait_for_subscribers`` subscribers."""
         return all(pub.get_subscription_count() >= self.wait_for for pub in self.pubs.values())
 
-    def tick(self, now_ns=None):
+    def tick(self, now_ns: int | None = None) -> int:
         """Send what is due at steady time ``now_ns`` (default: now); return how many."""
         if now_ns is None:
             now_ns = time.monotonic_ns()
         if self.player.finished:
             # Linger half a second after the last message so reliable delivery completes
             # before the process exits.
+            if self._finished_at is None:      # nothing to send at all: finished at once
+                self._finished_at = now_ns
             self.finished = now_ns >= self._finished_at + 500_000_000
             return 0
         if not self.player.started and not self.ready():
@@ -140,7 +145,7 @@ class ReplayNode(Node):
 
     MAX_TICK_NS = 100_000_000     # a tick at least every 0.1 s (the end, a parameter change)
 
-    def _reschedule(self):
+    def _reschedule(self) -> None:
         """Set the next tick for when the next message falls due (``tick_period`` with /clock)."""
         nxt = self.player.next_due_wall()
         if nxt is None:
@@ -153,12 +158,12 @@ class ReplayNode(Node):
             self._timer.timer_period_ns = period
         self._timer.reset()
 
-    def close(self):
+    def close(self) -> None:
         """Stop the timer (called before the node is destroyed)."""
         self.destroy_timer(self._timer)
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     """Entry point of ``ros2 run mp3_stability replay``."""
     return run(ReplayNode, argv)
 

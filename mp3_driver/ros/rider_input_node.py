@@ -39,14 +39,16 @@ Time is the node clock, so ``use_sim_time`` makes shaping and the watchdog follo
 """
 
 import math
+from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import WrenchStamped
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
-from mp3_driver.manoeuvre import load
+from mp3_driver.manoeuvre import load, Manoeuvre
 from mp3_driver.rider_input import mcap_manoeuvre, RiderInput
 from mp3_sim.errors import InputError
 from mp3_sim.ros.node_common import (DEFAULT_NAMESPACE, INPUT_QOS, one_of, Params, positive,
@@ -60,7 +62,7 @@ class RiderInputNode(Node):
 
     NODE_NAME = 'rider_input'
 
-    def __init__(self, **kwargs):
+    def __init__(self, **kwargs: Any) -> None:
         """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
         kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
         super().__init__(self.NODE_NAME, **kwargs)
@@ -95,7 +97,7 @@ class RiderInputNode(Node):
                                 '-1 (when the simulator subscribes) or >= 0 s')
         p.check_unknown()
 
-        manoeuvre = None
+        manoeuvre: Manoeuvre | None = None
         self.skipped = 0
         if source == 'file':
             if not path:
@@ -112,7 +114,8 @@ class RiderInputNode(Node):
         if mode == 'add' and not lockstep:
             self.create_subscription(Float64, drv_torque, self.on_driver_torque, INPUT_QOS)
             self.create_subscription(Float64, drv_force, self.on_driver_force, INPUT_QOS)
-        self.stamped_pub = self._create_lockstep(mode, drv_stamped) if lockstep else None
+        self.stamped_pub: Publisher | None = (self._create_lockstep(mode, drv_stamped)
+                                              if lockstep else None)
         self.torque_pub = self.create_publisher(Float64, 'steering_torque', INPUT_QOS)
         self.force_pub = self.create_publisher(Float64, 'drive_force', INPUT_QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
@@ -121,7 +124,8 @@ class RiderInputNode(Node):
         self._reported_drops = 0
         self.get_logger().info(f'rider input: source {source}, mode {mode}')
 
-    def _create_live(self, input_type, wrench_topic, torque_topic, force_topic):
+    def _create_live(self, input_type: str, wrench_topic: str, torque_topic: str,
+                     force_topic: str) -> None:
         """Subscribe to the live sensor (best effort: it matches any publisher)."""
         if input_type == 'wrench':
             self.create_subscription(WrenchStamped, wrench_topic, self.on_wrench, STATE_QOS)
@@ -129,7 +133,7 @@ class RiderInputNode(Node):
             self.create_subscription(Float64, torque_topic, self.on_torque, STATE_QOS)
             self.create_subscription(Float64, force_topic, self.on_force, STATE_QOS)
 
-    def _create_lockstep(self, mode, driver_topic):
+    def _create_lockstep(self, mode: str, driver_topic: str) -> Publisher:
         """Subscribe to what is answered in lockstep; return the ``input_stamped`` publisher."""
         if mode == 'add':
             self.create_subscription(WrenchStamped, driver_topic, self.on_driver_stamped,
@@ -138,42 +142,42 @@ class RiderInputNode(Node):
             self.create_subscription(JointState, 'joint_states', self.on_state, STATE_QOS)
         return self.create_publisher(WrenchStamped, 'input_stamped', INPUT_QOS)
 
-    def _now(self):
+    def _now(self) -> float:
         return self.get_clock().now().nanoseconds * _NS
 
-    def _count(self, accepted):
+    def _count(self, accepted: bool) -> None:
         if not accepted and self.core.dropped > self._reported_drops:
             self._reported_drops = self.core.dropped
             self.get_logger().warn(f'non-finite input dropped ({self.core.dropped} so far); '
                                    'keeping the last good value', throttle_duration_sec=1.0)
 
     # --- inputs ---------------------------------------------------------------------------
-    def on_wrench(self, msg):
+    def on_wrench(self, msg: WrenchStamped) -> None:
         """Take a live WrenchStamped: torque.z steering torque, force.x drive force."""
         w = msg.wrench
         self._count(self.core.set_live(w.torque.z, w.force.x, now=self._now()))
 
-    def on_torque(self, msg):
+    def on_torque(self, msg: Float64) -> None:
         """Take a live steering torque (N m)."""
         self._count(self.core.set_live(torque=msg.data, now=self._now()))
 
-    def on_force(self, msg):
+    def on_force(self, msg: Float64) -> None:
         """Take a live drive force (N)."""
         self._count(self.core.set_live(force=msg.data, now=self._now()))
 
-    def on_driver_torque(self, msg):
+    def on_driver_torque(self, msg: Float64) -> None:
         """Take the virtual driver's steering torque (N m), mode ``add``."""
         self._count(self.core.set_driver(torque=msg.data, now=self._now()))
 
-    def on_driver_force(self, msg):
+    def on_driver_force(self, msg: Float64) -> None:
         """Take the virtual driver's drive force (N), mode ``add``."""
         self._count(self.core.set_driver(force=msg.data, now=self._now()))
 
-    def on_state(self, msg):
+    def on_state(self, msg: JointState) -> None:
         """Lockstep, mode replace: answer the simulator's state at its stamp."""
         self.answer(msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec)
 
-    def on_driver_stamped(self, msg):
+    def on_driver_stamped(self, msg: WrenchStamped) -> None:
         """Lockstep, mode add: add the input to the driver's answer, same stamp."""
         stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         w = msg.wrench
@@ -181,7 +185,7 @@ class RiderInputNode(Node):
         self.answer(stamp)
 
     # --- outputs --------------------------------------------------------------------------
-    def tick(self, now_ns=None):
+    def tick(self, now_ns: int | None = None) -> tuple[float, float] | None:
         """Publish the inputs for time ``now_ns`` (default: the node clock); return them.
 
         Returns None (nothing published) while a manoeuvre waits for its start.
@@ -198,7 +202,7 @@ class RiderInputNode(Node):
             self.force_pub.publish(Float64(data=force))
         return torque, force
 
-    def answer(self, stamp_ns):
+    def answer(self, stamp_ns: int) -> tuple[float, float] | None:
         """Publish the inputs for sim time ``stamp_ns`` on every output, stamped; return them."""
         out = self.tick(stamp_ns)
         if out is not None and all(math.isfinite(v) for v in out):
@@ -206,17 +210,19 @@ class RiderInputNode(Node):
             msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp_ns, 1_000_000_000)
             msg.header.frame_id = self.get_name()
             msg.wrench.torque.z, msg.wrench.force.x = out
+            if self.stamped_pub is None:
+                raise RuntimeError('answer: the node is not in lockstep (no input_stamped)')
             self.stamped_pub.publish(msg)
         return out
 
-    def _ready(self, now):
+    def _ready(self, now: float) -> bool:
         """Return True when a manoeuvre may start (``start_time`` reached, or a subscriber)."""
         if self.start_time >= 0:
             return now >= self.start_time
         return (self.torque_pub.get_subscription_count() > 0
                 and self.force_pub.get_subscription_count() > 0)
 
-    def publish_diagnostics(self):
+    def publish_diagnostics(self) -> DiagnosticStatus:
         """Publish the counters as one DiagnosticStatus."""
         level, message, values = self.core.status()
         if self.skipped:
@@ -231,14 +237,14 @@ class RiderInputNode(Node):
         self.diag_pub.publish(arr)
         return status
 
-    def close(self):
+    def close(self) -> None:
         """Stop the timers (called before the node is destroyed)."""
         for timer in (self._timer, self._diag_timer):
             if timer is not None:
                 self.destroy_timer(timer)
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     """Entry point of ``ros2 run mp3_stability rider_input``."""
     return run(RiderInputNode, argv)
 

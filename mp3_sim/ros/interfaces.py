@@ -9,12 +9,14 @@ objects a node publishes or a service returns.
 
 from __future__ import annotations
 
+from typing import Any
+
 from builtin_interfaces.msg import Time
 from mp3_stability_interfaces.msg import Eigenvalue, ModalAnalysis, SteadyState
 from std_msgs.msg import Header
 
 
-def modal_analysis_message(fields: dict) -> ModalAnalysis:
+def modal_analysis_message(fields: dict[str, Any]) -> ModalAnalysis:
     """Return the ``ModalAnalysis`` of :func:`~mp3_sim.operating_point.modal_analysis_fields`."""
     head = fields['header']
     plain = {k: v for k, v in fields.items()

@@ -18,6 +18,8 @@ import math
 import re
 import signal
 import sys
+from types import FrameType
+from typing import Any, Callable, Collection, Iterable, Iterator, Mapping, Protocol, cast, Union
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                  ParameterType, SetParametersResult)
@@ -34,6 +36,7 @@ from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
                               ParameterException)
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
@@ -47,7 +50,16 @@ DEFAULT_NAMESPACE = '/mp3'
 
 # The argv of the running executable (set by run()): the parameter names a user gave, checked
 # against the node's declarations by Params.check_unknown. None for a node built in a test.
-_run_argv = None
+_run_argv: list[str] | None = None
+
+#: The kind of a parameter (:meth:`Params.get`): bool, int, float, str, 'str_list' or
+#: 'float_list'.
+Kind = Union[type[Any], str]
+#: A parameter's value: of the type its kind names (bool, int, float, str, list[str],
+#: list[float]), known only when the parameter is declared, so Any to the checker.
+Value = Any
+#: A check of a value: False refuses it.
+Check = Callable[[Any], bool]
 
 #: High-rate state streams (joint_states, model_state, odom, tyre/*): sensor data, i.e. best
 #: effort, volatile, keep the last 10 (a late sample is worth less than the next one).
@@ -72,16 +84,19 @@ LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
 #: the same incompatibility with its own default callbacks.
 NO_PUBLISHER_EVENTS = PublisherEventCallbacks(use_default_callbacks=False)
 
-_KIND_NAMES = {bool: 'bool', int: 'integer', float: 'double', str: 'string',
-               'str_list': 'string array', 'float_list': 'double array'}
-_PARAM_TYPES = {bool: ParameterType.PARAMETER_BOOL, int: ParameterType.PARAMETER_INTEGER,
-                float: ParameterType.PARAMETER_DOUBLE, str: ParameterType.PARAMETER_STRING,
-                'str_list': ParameterType.PARAMETER_STRING_ARRAY,
-                'float_list': ParameterType.PARAMETER_DOUBLE_ARRAY}
-_PARAM_TYPES_PY = {bool: Parameter.Type.BOOL, int: Parameter.Type.INTEGER,
-                   float: Parameter.Type.DOUBLE, str: Parameter.Type.STRING,
-                   'str_list': Parameter.Type.STRING_ARRAY,
-                   'float_list': Parameter.Type.DOUBLE_ARRAY}
+_KIND_NAMES: dict[Kind, str] = {
+    bool: 'bool', int: 'integer', float: 'double', str: 'string',
+    'str_list': 'string array', 'float_list': 'double array'}
+_PARAM_TYPES: dict[Kind, int] = {
+    bool: ParameterType.PARAMETER_BOOL, int: ParameterType.PARAMETER_INTEGER,
+    float: ParameterType.PARAMETER_DOUBLE, str: ParameterType.PARAMETER_STRING,
+    'str_list': ParameterType.PARAMETER_STRING_ARRAY,
+    'float_list': ParameterType.PARAMETER_DOUBLE_ARRAY}
+_PARAM_TYPES_PY: dict[Kind, Parameter.Type] = {
+    bool: Parameter.Type.BOOL, int: Parameter.Type.INTEGER,
+    float: Parameter.Type.DOUBLE, str: Parameter.Type.STRING,
+    'str_list': Parameter.Type.STRING_ARRAY,
+    'float_list': Parameter.Type.DOUBLE_ARRAY}
 
 
 class Params:
@@ -103,17 +118,20 @@ class Params:
         Called with (name, checked value) for each accepted change of a live parameter.
     """
 
-    def __init__(self, node, on_change=None):
+    def __init__(self, node: Node,
+                 on_change: Callable[[str, Value], None] | None = None) -> None:
         """Bind to ``node`` and register the set-parameters callbacks."""
         self.node = node
         self.on_change = on_change
-        self.specs = {}            # name -> (kind, check, accepted)
+        # name -> (kind, check, accepted)
+        self.specs: dict[str, tuple[Kind, Check | None, str]] = {}
         self._probing = False      # True while _override reads an override
         node.add_on_set_parameters_callback(self._validate)
         node.add_post_set_parameters_callback(self._apply)
 
-    def get(self, name, default, kind=None, check=None, accepted='', description='',
-            lo=None, hi=None, live=False):
+    def get(self, name: str, default: Value, kind: Kind | None = None,
+            check: Check | None = None, accepted: str = '', description: str = '',
+            lo: float | None = None, hi: float | None = None, live: bool = False) -> Value:
         """Declare ``name`` and return its checked value.
 
         Parameters
@@ -141,12 +159,12 @@ class Params:
             type=_PARAM_TYPES[kind], read_only=not live,
             additional_constraints=accepted)
         if lo is not None and hi is not None and kind in (int, float):
-            rng_cls = FloatingPointRange if kind is float else IntegerRange
-            rng = rng_cls(from_value=kind(lo), to_value=kind(hi), step=kind(0))
             if kind is float:
-                desc.floating_point_range = [rng]
+                desc.floating_point_range = [FloatingPointRange(
+                    from_value=float(lo), to_value=float(hi), step=0.0)]
             else:
-                desc.integer_range = [rng]
+                desc.integer_range = [IntegerRange(from_value=int(lo), to_value=int(hi),
+                                                   step=0)]
         given = self._override(name)
         value = self.checked(name, default if given is None else given.value)
         typed = value if value != [] else _PARAM_TYPES_PY[kind]    # an empty array's type
@@ -158,7 +176,7 @@ class Params:
             raise InputError(str(exc).split(':')[0], where=f'parameter {name!r}') from None
         return value
 
-    def check_unknown(self, also=()):
+    def check_unknown(self, also: Collection[str] = ()) -> None:
         """Refuse (InputError) a parameter the user set that the node has not declared.
 
         Called by each node once its parameters are declared and before anything heavy (a
@@ -168,7 +186,7 @@ class Params:
         if _run_argv is not None:
             check_known_parameters(self.node, _run_argv, also)
 
-    def _override(self, name):
+    def _override(self, name: str) -> Parameter | None:
         """Return the user's override of ``name`` as a Parameter, or None.
 
         Overrides: the command line, a params file, the node's ``parameter_overrides``. rclpy
@@ -187,7 +205,7 @@ class Params:
             self._probing = False
         return None if param.type_ == Parameter.Type.NOT_SET else param
 
-    def checked(self, name, value):
+    def checked(self, name: str, value: Value) -> Value:
         """Return ``value`` coerced to the kind of ``name``; raise InputError when refused."""
         kind, check, accepted = self.specs[name]
         value = _coerce(name, value, kind)
@@ -198,13 +216,13 @@ class Params:
         return value
 
     @staticmethod
-    def _bounded(check, lo, hi):
+    def _bounded(check: Check | None, lo: float | None, hi: float | None) -> Check | None:
         if lo is None and hi is None:
             return check
         return lambda x: ((lo is None or x >= lo) and (hi is None or x <= hi)
                           and (check is None or check(x)))
 
-    def _validate(self, parameters):
+    def _validate(self, parameters: list[Parameter]) -> SetParametersResult:
         """Pre-set callback: refuse a bad value with the reason (rclpy checks read_only)."""
         for param in parameters:
             if param.name not in self.specs or self._probing:
@@ -215,7 +233,7 @@ class Params:
                 return SetParametersResult(successful=False, reason=str(exc))
         return SetParametersResult(successful=True)
 
-    def _apply(self, parameters):
+    def _apply(self, parameters: list[Parameter]) -> None:
         """Post-set callback: hand accepted live values to ``on_change``."""
         if self.on_change is None or self._probing:
             return
@@ -224,11 +242,11 @@ class Params:
                 self.on_change(param.name, self.checked(param.name, param.value))
 
 
-def _coerce(name, value, kind):
+def _coerce(name: str, value: Value, kind: Kind) -> Value:
     """``value`` as ``kind`` (see :meth:`Params.get`); raise InputError naming ``name``."""
     where = f'parameter {name!r}'
     want = _KIND_NAMES[kind]
-    if kind in ('str_list', 'float_list'):
+    if isinstance(kind, str):          # 'str_list' or 'float_list'
         if value is None or value == [] or value == () or (
                 hasattr(value, '__len__') and not isinstance(value, (str, bytes))
                 and len(value) == 0):
@@ -251,22 +269,22 @@ def _coerce(name, value, kind):
     return value
 
 
-def positive(x):
+def positive(x: float) -> bool:
     """Check: x > 0."""
     return x > 0
 
 
-def non_negative(x):
+def non_negative(x: float) -> bool:
     """Check: x >= 0."""
     return x >= 0
 
 
-def one_of(*choices):
+def one_of(*choices: object) -> Check:
     """Check: x is one of ``choices``."""
     return lambda x: x in choices
 
 
-def check_ros_args(argv):
+def check_ros_args(argv: Iterable[str]) -> None:
     """Raise InputError for a missing or malformed params file or a bad ``-p`` rule in ``argv``.
 
     rcl would refuse these inside ``rclpy.init`` with a multi-line error; this names the file
@@ -294,7 +312,7 @@ def check_ros_args(argv):
         i += 1
 
 
-def _check_params_file(path):
+def _check_params_file(path: str) -> None:
     """Raise InputError unless ``path`` is a readable YAML mapping of node -> ros__parameters."""
     where = f'params file {path!r}'
     try:
@@ -313,7 +331,7 @@ def _check_params_file(path):
         raise InputError('expected node names mapping to ros__parameters', where=where)
 
 
-def _section_matches(key, fqn):
+def _section_matches(key: str, fqn: str) -> bool:
     """Return True when a params-file node key (``/**``, ``/mp3/simulator``...) names ``fqn``.
 
     rcl's rules: a key is a node's fully qualified name in which ``*`` stands for one name
@@ -328,7 +346,7 @@ def _section_matches(key, fqn):
     return re.fullmatch(pattern, fqn) is not None
 
 
-def _flatten(params, prefix=''):
+def _flatten(params: Mapping[str, Any], prefix: str = '') -> Iterator[str]:
     """Yield the dotted names of a ``ros__parameters`` mapping (nested keys joined by '.')."""
     for name, value in params.items():
         if isinstance(value, dict):
@@ -337,14 +355,15 @@ def _flatten(params, prefix=''):
             yield f'{prefix}{name}'
 
 
-def requested_parameters(argv, fqn):
+def requested_parameters(argv: Iterable[str], fqn: str) -> list[tuple[str, str]]:
     """Return [(name, source)] of the parameters ``argv``'s --ros-args set on node ``fqn``.
 
     ``-p NAME:=V`` (and ``-p NODE:NAME:=V`` for this node's name) and every section of a
     ``--params-file`` whose key matches ``fqn`` (:func:`_section_matches`). The files were
     checked by :func:`check_ros_args` already.
     """
-    out, in_ros, args = [], False, list(argv)
+    out: list[tuple[str, str]] = []
+    in_ros, args = False, list(argv)
     node_name = fqn.rsplit('/', 1)[-1]
     for i, arg in enumerate(args):
         if arg in ('--ros-args', '--'):
@@ -364,7 +383,8 @@ def requested_parameters(argv, fqn):
     return out
 
 
-def check_known_parameters(node, argv, also=()):
+def check_known_parameters(node: Node, argv: Iterable[str],
+                           also: Collection[str] = ()) -> None:
     """Raise InputError for a parameter set in ``argv`` that ``node`` does not declare.
 
     ``also``: names the node declares later (accepted here).
@@ -381,13 +401,13 @@ def check_known_parameters(node, argv, also=()):
                              where=f'parameter {name!r}')
 
 
-def _one_line(exc):
+def _one_line(exc: BaseException) -> str:
     """Return the first meaningful line of an rcl/rclpy error (no source locations)."""
     text = str(exc).replace('failed to initialize rcl: ', '').strip().splitlines()
     return (text[0] if text else type(exc).__name__).split(', at /')[0]
 
 
-def _init(argv, prog):
+def _init(argv: list[str], prog: str) -> Context | None:
     """Return an initialised Context for ``argv``, or None after one error line on stderr."""
     context = Context()
     try:
@@ -402,7 +422,22 @@ def _init(argv, prog):
     return context
 
 
-def run(node_class, argv=None, prog=None):
+class _Closable(Protocol):
+    def close(self) -> None: ...
+
+
+class NodeClass(Protocol):
+    """What :func:`run` takes: a node class with ``NODE_NAME`` and a ``close()`` method."""
+
+    NODE_NAME: str
+
+    def __call__(self, *, context: Context) -> Node:
+        """Create the node in ``context``."""
+        ...
+
+
+def run(node_class: NodeClass, argv: Iterable[str] | None = None,
+        prog: str | None = None) -> int:
     """Run ``node_class(context=...)`` until SIGINT/SIGTERM or ``node.finished``; return 0.
 
     A refused argument or parameter (a missing or malformed params file, a ``-p`` rule without
@@ -416,16 +451,16 @@ def run(node_class, argv=None, prog=None):
         return 2
     _run_argv = argv
 
-    stop_requested = []
+    stop_requested: list[bool] = []
 
-    def stop(_signum, _frame):
+    def stop(_signum: int, _frame: FrameType | None) -> None:
         # Only set a flag: a handler that shut the context down itself could re-enter one of
         # rclpy's non-reentrant locks held by the interrupted code and hang the process.
         stop_requested.append(True)
 
     executor = SingleThreadedExecutor(context=context)
     old = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
-    node = None
+    node: Node | None = None
     code = 0
     try:
         node = node_class(context=context)
@@ -450,7 +485,7 @@ def run(node_class, argv=None, prog=None):
     finally:
         try:
             if node is not None:
-                node.close()
+                cast(_Closable, node).close()      # every node class given here has one
                 node.destroy_node()
             executor.shutdown()
         except Exception:
@@ -462,7 +497,7 @@ def run(node_class, argv=None, prog=None):
     return code
 
 
-def message_class(type_name):
+def message_class(type_name: str) -> type[Any]:
     """Import and return the Python class of ``pkg/msg/Type`` (as rosidl_runtime_py does).
 
     The lowest ROS layer, so the replay node and the analysis node's recorder share it; a type

@@ -15,15 +15,20 @@ converting a tree of Python message objects at every publish: that conversion wa
 the simulator's CPU at its default rate (``bench/bench_nodes.py``).
 """
 
-import struct
+from __future__ import annotations
 
+import struct
+from typing import Sequence
+
+from builtin_interfaces.msg import Time
 import numpy as np
+from numpy.typing import ArrayLike
 from rclpy.serialization import serialize_message
 
 _SEC0, _NSEC0 = 0x5EC00000, 0x2A2A0000        # sentinel stamps (sec int32, nanosec uint32)
 
 
-def _sentinel(k):
+def _sentinel(k: int) -> float:
     """Return a double no message field holds by chance, distinct for each ``k``."""
     return -float.fromhex('0x1.5a5a5p+997') * (1.0 + k * 2.0 ** -30)
 
@@ -38,7 +43,8 @@ class SerializedTemplate:
     ``msg`` that carry the publish stamp. ``msg`` is left holding sentinel values.
     """
 
-    def __init__(self, msg, slots, stamps=()):
+    def __init__(self, msg: object, slots: Sequence[tuple[object, str, int | None]],
+                 stamps: Sequence[Time] = ()) -> None:
         """Serialize ``msg`` with sentinels in the slots and find their offsets."""
         k = 0
         for holder, name, n in slots:
@@ -53,7 +59,7 @@ class SerializedTemplate:
         self._buf = bytearray(serialize_message(msg))
         self.size = k                      # number of doubles serialize() takes
         doubles = [self._find(struct.pack('<d', _sentinel(i))) for i in range(k)]
-        stamps_at = []
+        stamps_at: list[int] = []
         for i in range(len(stamps)):
             at = self._find(struct.pack('<iI', _SEC0 + i, _NSEC0 + i))   # sec, then nanosec
             stamps_at.append(at)
@@ -62,13 +68,13 @@ class SerializedTemplate:
                            + np.arange(8)).ravel()
         self._stamp_at = np.asarray(stamps_at, dtype=np.intp)[:, None] + np.arange(8)
 
-    def _find(self, pattern):
+    def _find(self, pattern: bytes) -> int:
         at = self._buf.find(pattern)
         if at < 0 or self._buf.find(pattern, at + 1) >= 0:
             raise RuntimeError('serialized template: a sentinel is missing or not unique')
         return at
 
-    def serialize(self, values, sec=0, nanosec=0):
+    def serialize(self, values: ArrayLike, sec: int = 0, nanosec: int = 0) -> bytes:
         """Return the serialized message with ``values`` (``size`` doubles) and the stamp.
 
         ``values`` in slot order (float64, little-endian as the template's CDR); ``sec``

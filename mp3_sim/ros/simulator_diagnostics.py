@@ -8,10 +8,19 @@ real-time factor, lockstep waits; WARN below 0.9 of the target real-time factor)
 functions of their arguments: nothing reads the node's attributes.
 """
 
+from __future__ import annotations
+
+from typing import Mapping, TYPE_CHECKING
+
+from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
+if TYPE_CHECKING:
+    from mp3_sim.run_control import RunControl
+    from mp3_sim.stepper import Stepper
 
-def status_array(core, phase, resets, stamp):
+
+def status_array(core: Stepper, phase: str, resets: int, stamp: Time) -> DiagnosticArray:
     """DiagnosticArray of ``sim_status``: ``phase`` ('running', 'paused', 'stopped')."""
     st = DiagnosticStatus(
         level=bytes([2 if core.stopped else 0]), name='sim_status',
@@ -24,7 +33,8 @@ def status_array(core, phase, resets, stamp):
     return arr
 
 
-def vehicle_status(core, run, *, received, lost, achieved_rtf):
+def vehicle_status(core: Stepper, run: RunControl, *, received: int, lost: int,
+                   achieved_rtf: float) -> tuple[int, str, dict[str, str]]:
     """(level, message, values) of the vehicle status (values are strings).
 
     ``core`` the :class:`mp3_sim.stepper.Stepper`, ``run`` its
@@ -60,7 +70,8 @@ def vehicle_status(core, run, *, received, lost, achieved_rtf):
     return level, message, values
 
 
-def diagnostic_array(name, hardware_id, level, message, values, stamp):
+def diagnostic_array(name: str, hardware_id: str, level: int, message: str,
+                     values: Mapping[str, str], stamp: Time) -> DiagnosticArray:
     """DiagnosticArray of one status (``values`` a dict of strings)."""
     st = DiagnosticStatus(level=bytes([level]), name=name, hardware_id=hardware_id,
                           message=message,

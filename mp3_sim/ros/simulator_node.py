@@ -77,14 +77,16 @@ Nothing non-finite is ever integrated or published.
 
 import math
 import time
+from typing import Any, Callable, cast
 
 from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 import numpy as np
-from rclpy.event_handler import SubscriptionEventCallbacks
+from rclpy.event_handler import QoSMessageLostInfo, SubscriptionEventCallbacks
 from rclpy.node import Node
+from rclpy.timer import Timer
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray
@@ -94,6 +96,7 @@ from mp3_stability_interfaces.srv import Linearize
 
 from mp3_sim import operating_point
 from mp3_sim.model import Model
+from mp3_sim.operating_point import OperatingPointAnalysis
 from mp3_sim.run_control import Phase, RunControl
 from mp3_sim.errors import InputError
 from mp3_sim.input_loss import SequenceLossCounter
@@ -119,7 +122,7 @@ class SimulatorNode(Node):
 
     NODE_NAME = 'simulator'
 
-    def __init__(self, **kwargs):
+    def __init__(self, **kwargs: Any) -> None:
         """Create the node (``kwargs`` go to rclpy's Node: context, parameter_overrides...)."""
         kwargs.setdefault('namespace', DEFAULT_NAMESPACE)
         super().__init__(self.NODE_NAME, **kwargs)
@@ -150,9 +153,11 @@ class SimulatorNode(Node):
         self.lost = 0                    # input messages lost (sequence gaps + rmw events)
         self.received = 0                # input messages taken (all three input topics)
         self.resets = 0
-        self._rtf_mark = None            # (wall, sim time) at the last diagnostics
+        # (wall, sim time) at the last diagnostics
+        self._rtf_mark: tuple[float, float] | None = None
         self.achieved_rtf = math.nan
-        self._run_timers = {}            # 'step'/'watchdog' -> the timer RunControl asked for
+        # 'step'/'watchdog' -> the timer RunControl asked for
+        self._run_timers: dict[str, Timer] = {}
         self._create_interfaces()
         self.visual = VisualPublisher(self, model)    # 3D: /robot_description, /tf
         self.streams = StateStreams(self.core, {
@@ -173,31 +178,31 @@ class SimulatorNode(Node):
         self._schedule()
 
     @property
-    def paused(self):
+    def paused(self) -> bool:
         """True while paused (``~/pause``); setting it starts or stops the timers."""
         return self.run.paused
 
     @paused.setter
-    def paused(self, value):
+    def paused(self, value: bool) -> None:
         self.run.set_paused(value)
         self._schedule()
         self.publish_status()
 
     @property
-    def run_timers(self):
+    def run_timers(self) -> tuple[str, ...]:
         """Names of the run timers running now ('step', 'watchdog'): none when idle."""
         return tuple(sorted(self._run_timers))
 
     @property
-    def rtf(self):
+    def rtf(self) -> float:
         """The target real-time factor (0 = as fast as possible)."""
         return self.run.rtf
 
-    def waiting_for(self):
+    def waiting_for(self) -> list[str]:
         """Names of the lockstep sources whose answer to the current state is missing."""
         return self.run.waiting_for()
 
-    def apply_parameter(self, name, value):
+    def apply_parameter(self, name: str, value: Any) -> None:
         """Apply an accepted change of a live parameter."""
         core = self.core
         if name in ('max_roll', 'max_steer'):
@@ -218,46 +223,51 @@ class SimulatorNode(Node):
                 setattr(self.run, name, value)
         self.get_logger().info(f'parameter {name} set to {value!r}')
 
-    def _create_interfaces(self):
+    def _create_interfaces(self) -> None:
         """Create the subscriptions, publishers and services of the module docstring."""
         # The loss count only: rclpy's default incompatible-QoS/type warnings would add two
         # waitables per subscription to every spin's wait set; the publishing side warns with
         # its own defaults (see node_common.NO_PUBLISHER_EVENTS).
         lost = SubscriptionEventCallbacks(message_lost=self._on_lost,
                                           use_default_callbacks=False)
-        topics = [(Float64, 'steering_torque', self.on_torque),
-                  (Float64, 'drive_force', self.on_force),
-                  (WrenchStamped, 'input_stamped', self.on_stamped)]
+        topics: list[tuple[type[Any], str, Callable[[Any], None]]] = [
+            (Float64, 'steering_torque', self.on_torque),
+            (Float64, 'drive_force', self.on_force),
+            (WrenchStamped, 'input_stamped', self.on_stamped)]
         if self.core.model.nu > 2:      # a rider lean joint: rider_lean_torque (N m)
             topics.append((Float64, 'rider_lean_torque', lambda msg: self._take(2, msg.data)))
         for cls, topic, cb in topics:
-            self.create_subscription(cls, topic, self._counted(topic, cb), INPUT_QOS,
-                                     event_callbacks=lost)
-        quiet = {'event_callbacks': NO_PUBLISHER_EVENTS}
-        self.joint_pub = self.create_publisher(JointState, 'joint_states', STATE_QOS, **quiet)
+            # rclpy calls a callback of two parameters with the message info too; its
+            # annotation names the one-parameter form only
+            counted = cast(Callable[[Any], None], self._counted(topic, cb))
+            self.create_subscription(cls, topic, counted, INPUT_QOS, event_callbacks=lost)
+        quiet = NO_PUBLISHER_EVENTS
+        self.joint_pub = self.create_publisher(JointState, 'joint_states', STATE_QOS,
+                                               event_callbacks=quiet)
         self.state_pub = self.create_publisher(Float64MultiArray, 'model_state', STATE_QOS,
-                                               **quiet)
-        self.odom_pub = self.create_publisher(Odometry, 'odom', STATE_QOS, **quiet)
+                                               event_callbacks=quiet)
+        self.odom_pub = self.create_publisher(Odometry, 'odom', STATE_QOS, event_callbacks=quiet)
         self.tyre_pubs = {w: self.create_publisher(WrenchStamped, f'tyre/{w}', STATE_QOS,
-                                                   **quiet) for w in self.wheels}
-        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10, **quiet)
+                                                   event_callbacks=quiet) for w in self.wheels}
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10,
+                                              event_callbacks=quiet)
         self.status_pub = self.create_publisher(DiagnosticArray, 'sim_status', LATCHED_QOS,
-                                                **quiet)
-        self.clock_pub = self.create_publisher(Clock, '/clock', 10, **quiet)
+                                                event_callbacks=quiet)
+        self.clock_pub = self.create_publisher(Clock, '/clock', 10, event_callbacks=quiet)
         self.create_service(Trigger, '~/reset', self.on_reset)
         self.create_service(SetBool, '~/pause', self.on_pause)
         self.create_service(Linearize, '~/linearize', self.on_linearize)
 
     # --- inputs ---------------------------------------------------------------------------
-    def on_torque(self, msg):
+    def on_torque(self, msg: Float64) -> None:
         """Take a steering torque (N m)."""
         self._take(0, msg.data)
 
-    def on_force(self, msg):
+    def on_force(self, msg: Float64) -> None:
         """Take a drive force (N)."""
         self._take(1, msg.data)
 
-    def _take(self, which, value):
+    def _take(self, which: int, value: float) -> None:
         self.received += 1
         if not self.core.set_input(which, value):
             self.get_logger().warn(
@@ -265,22 +275,23 @@ class SimulatorNode(Node):
                 f'or beyond {self.core.limits[which]:g}); dropped so far {self.core.dropped}; '
                 'keeping the last good input', throttle_duration_sec=1.0)
 
-    def _counted(self, topic, callback):
+    def _counted(self, topic: str,
+                 callback: Callable[[Any], None]) -> Callable[[Any, dict[str, Any]], None]:
         """Wrap an input callback: count the sequence-number gaps of ``topic`` as lost."""
         counter = SequenceLossCounter()
         name = self.resolve_topic_name(topic)
 
-        def with_info(msg, info):
+        def with_info(msg: Any, info: dict[str, Any]) -> None:
             self.lost += counter.add(info.get('publication_sequence_number'),
                                      lambda: self.count_publishers(name))
             callback(msg)
         return with_info
 
-    def _on_lost(self, info):
+    def _on_lost(self, info: QoSMessageLostInfo) -> None:
         """Count input messages the middleware reports lost (queue overflow)."""
         self.lost += int(info.total_count_change)
 
-    def on_stamped(self, msg):
+    def on_stamped(self, msg: WrenchStamped) -> None:
         """Take a stamped input: a declared lockstep source's answer may release a period."""
         source = msg.header.frame_id.rsplit('/', 1)[-1]
         tau, force = msg.wrench.torque.z, msg.wrench.force.x
@@ -299,7 +310,7 @@ class SimulatorNode(Node):
             self._after_steps()
 
     # --- time -----------------------------------------------------------------------------
-    def _schedule(self):
+    def _schedule(self) -> None:
         """Run the timers the run control asks for in its current phase and mode (or none)."""
         for timer in self._run_timers.values():
             self.destroy_timer(timer)
@@ -307,25 +318,26 @@ class SimulatorNode(Node):
         self._rtf_mark = None
         periods = self.run.timers()
         for name, callback in (('watchdog', self._on_watchdog), ('step', self._on_step)):
-            if periods[name] is not None:
-                self._run_timers[name] = self.create_timer(periods[name], callback)
+            period = periods[name]
+            if period is not None:
+                self._run_timers[name] = self.create_timer(period, callback)
         if self.run.lockstep and self.run.phase is Phase.RUNNING and self.run.try_step():
             self._after_steps()
 
-    def _on_step(self):
+    def _on_step(self) -> None:
         """Step timer: paced or free periods, or a due lockstep period."""
         done = self.run.try_step() if self.run.lockstep else self.run.tick()
         if done:
             self._after_steps()
 
-    def tick(self):
+    def tick(self) -> int:
         """Integrate what is due (paced or free-running); return the periods done."""
         done = self.run.tick()
         if done:
             self._after_steps()
         return done
 
-    def _on_watchdog(self):
+    def _on_watchdog(self) -> None:
         """While lockstep waits: re-send the state, say what is missing, time out (pause)."""
         rep = self.run.watchdog()
         if rep.action == 'none':
@@ -346,7 +358,7 @@ class SimulatorNode(Node):
                                    f'{", ".join(rep.missing)}', throttle_duration_sec=2.0)
         self.publish()       # a best-effort state may have been lost: send it again
 
-    def _after_steps(self):
+    def _after_steps(self) -> None:
         """Publish the new state; on a stop, report it and go idle."""
         self.publish()
         if self.core.stopped:
@@ -356,23 +368,23 @@ class SimulatorNode(Node):
             self.publish_diagnostics()
             self._schedule()
 
-    def _stamp_ns(self):
+    def _stamp_ns(self) -> int:
         return self.run.stamp_ns()
 
-    def stamp(self):
+    def stamp(self) -> Time:
         """Header stamp: the simulated time."""
         ns = self._stamp_ns()
         return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
 
     # --- outputs --------------------------------------------------------------------------
-    def publish(self):
+    def publish(self) -> None:
         """Publish /clock, joint_states, /tf, model_state, odom and the tyre forces (finite)."""
         ns = self._stamp_ns()
         sec, nanosec = ns // 1_000_000_000, ns % 1_000_000_000
         self.streams.publish(sec, nanosec, Time(sec=sec, nanosec=nanosec))
 
     # --- services -------------------------------------------------------------------------
-    def on_reset(self, _req, resp):
+    def on_reset(self, _req: Trigger.Request, resp: Trigger.Response) -> Trigger.Response:
         """Service ``~/reset``: back to the initial trim (the clock keeps running).
 
         The reset starts a new stamp epoch (:meth:`mp3_sim.stepper.Stepper.restart`): the
@@ -388,7 +400,7 @@ class SimulatorNode(Node):
         resp.success, resp.message = True, f'reset to the trim at t = {self.core.t:.4f} s'
         return resp
 
-    def on_pause(self, req, resp):
+    def on_pause(self, req: SetBool.Request, resp: SetBool.Response) -> SetBool.Response:
         """Service ``~/pause``: data true pauses, false resumes."""
         self.paused = bool(req.data)
         self.publish_diagnostics()
@@ -398,7 +410,8 @@ class SimulatorNode(Node):
             resp.message += f' (stopped: {self.core.reason}; call ~/reset)'
         return resp
 
-    def on_linearize(self, req, resp):
+    def on_linearize(self, req: Linearize.Request,
+                     resp: Linearize.Response) -> Linearize.Response:
         """Service ``~/linearize`` (mp3_stability_interfaces/srv/Linearize).
 
         ``current_state``: the running state (refined to the steady state at its speed and
@@ -425,7 +438,8 @@ class SimulatorNode(Node):
         resp.success, resp.message = True, f'{res.note} (simulator {self.core.status})'
         return resp
 
-    def linearize(self, current_state=True, speed=0.0, radius=0.0):
+    def linearize(self, current_state: bool = True, speed: float = 0.0,
+                  radius: float = 0.0) -> OperatingPointAnalysis:
         """Return the :class:`mp3_sim.operating_point.OperatingPointAnalysis` asked for.
 
         At the current state, or (``current_state`` false) at the steady state of ``speed``
@@ -438,16 +452,16 @@ class SimulatorNode(Node):
             name_roots)
 
     # --- status ---------------------------------------------------------------------------
-    def run_state(self):
+    def run_state(self) -> str:
         """Return 'stopped' (capsized or diverged), 'paused' or 'running'."""
         return self.run.phase.value
 
-    def publish_status(self):
+    def publish_status(self) -> None:
         """Publish ``sim_status`` (latched): run state, sim time, reason, resets."""
         self.status_pub.publish(status_array(self.core, self.run.phase.value, self.resets,
                                              self.stamp()))
 
-    def _measure_rtf(self):
+    def _measure_rtf(self) -> float:
         """Achieved real-time factor since the last call (NaN when not measurable)."""
         now = (time.monotonic(), self.core.t)
         mark, self._rtf_mark = self._rtf_mark, now
@@ -455,12 +469,12 @@ class SimulatorNode(Node):
             return math.nan
         return (now[1] - mark[1]) / (now[0] - mark[0])
 
-    def status(self):
+    def status(self) -> tuple[int, str, dict[str, str]]:
         """(level, message, values) of the vehicle status (values are strings)."""
         return vehicle_status(self.core, self.run, received=self.received, lost=self.lost,
                               achieved_rtf=self.achieved_rtf)
 
-    def publish_diagnostics(self):
+    def publish_diagnostics(self) -> DiagnosticStatus:
         """Publish the vehicle status on /diagnostics; return the DiagnosticStatus."""
         rtf = self._measure_rtf()
         if not math.isnan(rtf) or self.run.phase is not Phase.RUNNING:
@@ -470,14 +484,14 @@ class SimulatorNode(Node):
         self.diag_pub.publish(arr)
         return arr.status[0]
 
-    def close(self):
+    def close(self) -> None:
         """Stop the timers (called before the node is destroyed)."""
         for timer in [*self._run_timers.values(), self._diag_timer]:
             self.destroy_timer(timer)
         self._run_timers = {}
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     """Entry point of ``ros2 run mp3_stability simulator``."""
     return run(SimulatorNode, argv)
 

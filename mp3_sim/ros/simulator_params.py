@@ -2,12 +2,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """The simulator node's parameters: declared, typed and checked (table: docs/contracts.md)."""
 
+from typing import Any
+
 from mp3_sim.model import VARIANTS
-from mp3_sim.ros.node_common import one_of
+from mp3_sim.ros.node_common import one_of, Params
 from mp3_sim.stepper import MAX_FORCE, MAX_TORQUE
 
 
-def read_parameters(p):
+def read_parameters(p: Params) -> dict[str, Any]:
     """Declare and check every parameter; return {name: value} (``limits`` a pair)."""
     dt = p.get('dt', 0.001, float, lo=1e-5, hi=0.01, accepted='1e-5 .. 0.01 s',
                description='RK4 step (s)')

@@ -11,12 +11,17 @@ send only ``/clock``, a wheel whose forces are not finite is skipped. The values
 indices they are read at) are computed once here rather than by name at every publish.
 """
 
-import math
+from __future__ import annotations
 
+import math
+from typing import Any, Sequence, TYPE_CHECKING, TypedDict
+
+from builtin_interfaces.msg import Time
 import casadi as ca
 from geometry_msgs.msg import WrenchStamped
 import numpy as np
 from nav_msgs.msg import Odometry
+from rclpy.publisher import Publisher
 from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
@@ -25,11 +30,26 @@ from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from mp3_sim.buffered import BufferedFunction
 from mp3_sim.ros.serialized import SerializedTemplate
 
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
+    from mp3_sim.ros.visual import VisualPublisher
+    from mp3_sim.stepper import Stepper
+
 WRENCH_KEYS = ('fx', 'fy', 'fz', 'mx', 'my', 'mz')
 ODOM_STATES = ('phi', 'u', 'v', 'phi_dot', 'r')
 
 
-def _quaternion(roll, yaw):
+class StreamPublishers(TypedDict):
+    """The publishers of the state streams, by stream (``tyres``: by wheel)."""
+
+    clock: Publisher
+    joint_states: Publisher
+    model_state: Publisher
+    odom: Publisher
+    tyres: dict[str, Publisher]
+
+
+def _quaternion(roll: float, yaw: float) -> tuple[float, float, float, float]:
     """Quaternion (x, y, z, w) of yaw about z then roll about the rolled x axis."""
     cr, sr = math.cos(roll / 2), math.sin(roll / 2)
     cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
@@ -48,7 +68,7 @@ class PublishedOutputs:
     compiled (``compiled_model``) the model's own function is used.
     """
 
-    def __init__(self, model, wheels):
+    def __init__(self, model: Model, wheels: Sequence[str]) -> None:
         """Build the pruned function of ``model`` (an SX virtual-machine outputs function)."""
         self.model = model
         d = model.definition
@@ -57,27 +77,31 @@ class PublishedOutputs:
                                              if f'{w}.{k}' in d.output_names]
         starts = dict(zip(d.output_names, np.cumsum([0, *d.output_sizes[:-1]]).tolist()))
         sizes = dict(zip(d.output_names, d.output_sizes))
-        self._slices = {}
-        rows, at = [], 0
+        self._slices: dict[str, slice] = {}
+        rows: list[int] = []
+        at = 0
         for key in self.keys:
             self._slices[key] = slice(at, at + sizes[key])
             rows += range(starts[key], starts[key] + sizes[key])
             at += sizes[key]
-        self._fn = None
+        self._fn: BufferedFunction | None = None
         if full.is_a('SXFunction'):
             args = full.sx_in()
             stacked = full.call(args)[0]
             self._fn = BufferedFunction(ca.Function('published_outputs', args,
                                                     [stacked[rows]]))
 
-    def __call__(self, core):
+    def __call__(self, core: Stepper) -> dict[str, Any]:
         """Return ``{key: value}`` at the stepper ``core``'s state and inputs."""
         if self._fn is None:
             return core.outputs()
         _pose, x, z = core.parts()
         model = self.model
-        vals = self._fn.evaluate(x, z if model.nz else np.zeros(0), model.full_input(core.u),
-                                 model.p, 1.0)[0].ravel()
+        args = (x, z if model.nz else np.zeros(0), model.full_input(core.u), model.p, 1.0)
+        res = self._fn.evaluate(*args)
+        if res is None:        # an argument of another size: the ordinary call reports it
+            res = [np.asarray(self._fn.function(*args))]
+        vals = res[0].ravel()
         return {key: (vals[sl] if sl.stop - sl.start > 1 else vals[sl.start])
                 for key, sl in self._slices.items()}
 
@@ -91,14 +115,15 @@ class StateStreams:
     model_state as before).
     """
 
-    def __init__(self, core, pubs, visual):
+    def __init__(self, core: Stepper, pubs: StreamPublishers, visual: VisualPublisher) -> None:
         """Keep the publishers; the templates are built at the first :meth:`publish`."""
         self.core, self.pubs, self.visual = core, pubs, visual
         self._ix = [core.model.index(n) for n in ODOM_STATES]
         self.outputs = PublishedOutputs(core.model, list(pubs['tyres']))
-        self._t = None                    # stream -> SerializedTemplate
+        self._t: dict[str, SerializedTemplate] | None = None   # by stream
+        self._tyres: dict[str, list[str]] = {}          # wheel -> its output keys
 
-    def _templates(self, names):
+    def _templates(self, names: Sequence[str]) -> dict[str, SerializedTemplate]:
         """Build the templates (``names``: the joint names of joint_states)."""
         core = self.core
         clock = Clock()
@@ -129,22 +154,24 @@ class StateStreams:
                                       + [(m, c, None) for c in 'xyz'], [msg.header.stamp])
             self._tyres[w] = [f'{w}.{k}' for k in WRENCH_KEYS]
         self._t = t
+        return t
 
-    def _odom_values(self):
+    def _odom_values(self) -> tuple[float, ...]:
         """Odometry of the rear contact: x, y, quaternion (yaw, roll), u, v, roll and yaw rate."""
         pose, x, _z = self.core.parts()
         phi, u, v, phi_dot, r = (float(x[i]) for i in self._ix)
         return (float(pose[0]), float(pose[1]), *_quaternion(phi, float(pose[2])), u, v,
                 phi_dot, r)
 
-    def odometry(self, sec, nanosec):
+    def odometry(self, sec: int, nanosec: int) -> Odometry:
         """Return the nav_msgs/Odometry that ``odom`` would carry now (the bytes, decoded)."""
-        if self._t is None:
-            self._templates(self.core.joints(self.core.outputs(), floating_base=False)[0])
-        return deserialize_message(self._t['odom'].serialize(self._odom_values(), sec, nanosec),
+        t = self._t
+        if t is None:
+            t = self._templates(self.core.joints(self.core.outputs(), floating_base=False)[0])
+        return deserialize_message(t['odom'].serialize(self._odom_values(), sec, nanosec),
                                    Odometry)
 
-    def publish(self, sec, nanosec, stamp):
+    def publish(self, sec: int, nanosec: int, stamp: Time) -> None:
         """Publish every stream at the current state, stamped ``sec``, ``nanosec``.
 
         ``stamp``: the same stamp as a builtin_interfaces/Time (for /tf's first publish).
@@ -154,9 +181,8 @@ class StateStreams:
             return
         out = self.outputs(core)
         names, q, qd = core.joints(out, floating_base=False)
-        if self._t is None:
-            self._templates(names)
-        t, pubs = self._t, self.pubs
+        t = self._t if self._t is not None else self._templates(names)
+        pubs = self.pubs
         pubs['clock'].publish(t['clock'].serialize((), sec, nanosec))
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
             return

@@ -21,9 +21,15 @@ through a :class:`mp3_sim.ros.serialized.SerializedTemplate`: at 100 Hz the scip
 and the ~17 nested rclpy messages were the largest share of the simulator's CPU.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import casadi as ca
 from geometry_msgs.msg import TransformStamped
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from rcl_interfaces.msg import ParameterDescriptor
 from builtin_interfaces.msg import Time
@@ -34,12 +40,15 @@ from mp3_sim.integrators import Layout
 from mp3_sim.ros.node_common import NO_PUBLISHER_EVENTS
 from mp3_sim.ros.serialized import SerializedTemplate
 from mp3_sim.urdf import vehicle_urdf
-from mp3_sim.visual import body_transforms, fixed_bodies, ROOT
+from mp3_sim.visual import body_transforms, fixed_bodies, ROOT, Transform
+
+if TYPE_CHECKING:
+    from mp3_sim.model import Model
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
-def transform_message(tf, stamp):
+def transform_message(tf: Transform, stamp: Time) -> TransformStamped:
     """Return the geometry_msgs/TransformStamped of a :class:`mp3_sim.visual.Transform`."""
     msg = TransformStamped()
     msg.header.stamp = stamp
@@ -53,24 +62,27 @@ def transform_message(tf, stamp):
 class VisualPublisher:
     """The URDF, ``/tf_static`` and ``/tf`` of a simulator node (see the module docstring)."""
 
-    def __init__(self, node, model):
+    def __init__(self, node: Node, model: Model) -> None:
         """Publish the description of ``model`` on ``node`` (a :class:`rclpy.node.Node`)."""
         self.node, self.model = node, model
         self.urdf = vehicle_urdf(model)
         node.declare_parameter('robot_description', self.urdf, ParameterDescriptor(
             description='URDF of the simulated vehicle (generated)', read_only=True))
-        quiet = {'event_callbacks': NO_PUBLISHER_EVENTS}
         self.description_pub = node.create_publisher(String, '/robot_description', LATCHED,
-                                                     **quiet)
+                                                     event_callbacks=NO_PUBLISHER_EVENTS)
         self.description_pub.publish(String(data=self.urdf))
         self._fixed = set(fixed_bodies(model))
         self._layout = Layout(model)
-        self._tf_pub = node.create_publisher(TFMessage, '/tf', 100, **quiet)
-        self._static_pub = node.create_publisher(TFMessage, '/tf_static', LATCHED, **quiet)
+        self._tf_pub = node.create_publisher(TFMessage, '/tf', 100,
+                                             event_callbacks=NO_PUBLISHER_EVENTS)
+        self._static_pub = node.create_publisher(TFMessage, '/tf_static', LATCHED,
+                                                 event_callbacks=NO_PUBLISHER_EVENTS)
         self._moving, self.children = moving_transforms_function(model)
-        self._template = None             # /tf serialized, built at the first publish
+        # /tf serialized, built at the first publish
+        self._template: SerializedTemplate | None = None
 
-    def publish(self, state, stamp, q_full=None):
+    def publish(self, state: ArrayLike, stamp: Time,
+                q_full: NDArray[np.float64] | None = None) -> None:
         """Publish ``/tf`` (and ``/tf_static`` the first time) at an augmented ``state``.
 
         ``q_full``: the model's ``q_full`` output there, when the caller has it.
@@ -84,9 +96,11 @@ class VisualPublisher:
         values = np.asarray(self._moving(q_full, pose), float).ravel()
         self._tf_pub.publish(self._template.serialize(values, stamp.sec, stamp.nanosec))
 
-    def _publish_first(self, state, stamp, q_full):
+    def _publish_first(self, state: ArrayLike, stamp: Time,
+                       q_full: NDArray[np.float64] | None) -> None:
         """/tf_static (sent once: the fixed links) and /tf as messages; build the template."""
-        moving, fixed = [], []
+        moving: list[Transform] = []
+        fixed: list[Transform] = []
         for tf in body_transforms(self.model, state, q_full):
             (fixed if tf.child in self._fixed else moving).append(tf)
         self._static_pub.publish(TFMessage(transforms=[transform_message(tf, stamp)
@@ -104,7 +118,7 @@ class VisualPublisher:
                                             [m.header.stamp for m in msgs])
 
 
-def moving_transforms_function(model):
+def moving_transforms_function(model: Model) -> tuple[ca.Function, list[str]]:
     """Return (CasADi function, child frames) of the moving part of the frame tree.
 
     The function maps (``q_full`` (n,), the augmented state's pose part (npose,)) to the
@@ -137,7 +151,7 @@ def moving_transforms_function(model):
     return ca.Function('moving_transforms', [q, pose], [ca.vertcat(*out)]), children
 
 
-def _quaternion(r):
+def _quaternion(r: ca.SX) -> ca.SX:
     """Return the unit quaternion (x, y, z, w) of a rotation matrix ``r`` (3, 3).
 
     scipy's branch: on the largest of the diagonal and the trace, the first of equals.
@@ -156,13 +170,13 @@ def _quaternion(r):
     return quat / ca.norm_2(quat)
 
 
-def _compose(p, q):
+def _compose(p: ca.SX, q: ca.SX) -> ca.SX:
     """Quaternion product p q (x, y, z, w): the rotation q, then p."""
     pv, qv = p[:3], q[:3]
     return ca.vertcat(p[3] * qv + q[3] * pv + ca.cross(pv, qv), p[3] * q[3] - ca.dot(pv, qv))
 
 
-def _matrix(quat):
+def _matrix(quat: ca.SX) -> ca.SX:
     """Rotation matrix of a unit quaternion (x, y, z, w)."""
     x, y, z, w = quat[0], quat[1], quat[2], quat[3]
     x2, y2, z2, w2 = x * x, y * y, z * z, w * w
