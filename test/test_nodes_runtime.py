@@ -329,8 +329,10 @@ def _burst_rig(ctx, executor):
 
     from mp3_sim.ros.node_common import INPUT_QOS
 
-    sim = _sim(ctx, model='simplified', compiled=False, start_paused=True)
-    helper = Node('burst', namespace='/mp3', context=ctx)
+    # A namespace of its own: a publisher left on /mp3/steering_torque by another test would
+    # make a gap read as a second publisher's stream rather than as loss.
+    sim = _sim(ctx, '/burst', model='simplified', compiled=False, start_paused=True)
+    helper = Node('burst', namespace='/burst', context=ctx)
     pub = helper.create_publisher(Float64, 'steering_torque', INPUT_QOS)
     for n in (sim, helper):
         executor.add_node(n)
