@@ -102,24 +102,12 @@ def test_an_empty_range_is_one_line_and_exit_2(tmp_path, capsys, monkeypatch):
     assert not out.exists()
 
 
-class _FileStudy:
-    """The study's sample evaluator on written vehicle files (by name: mp3, scooter_2w)."""
+def _file_study(paths):
+    """Return the study's sample evaluator on written vehicle files (by name: mp3, scooter_2w)."""
+    from mp3_analysis.robustness import metrics
 
-    @staticmethod
-    def make(paths):
-        from mp3_analysis.robustness import metrics
-        from mp3_sim.model import Model
-        from mp3_sim.vehicle_params import load_vehicle
-
-        class Study(metrics._SampleStudy):
-            def model(self, name, variant, overrides=None):
-                key = (name, variant, tuple(overrides or ()))
-                if key not in self.models:
-                    self.models[key] = Model(load_vehicle(paths[name],
-                                                          overrides=list(overrides or [])),
-                                             variant, compiled=False)
-                return self.models[key]
-        return Study({n: {} for n in paths}, 'simplified', metrics.Grid(), False)
+    return metrics._SampleStudy({n: {} for n in paths}, 'simplified', metrics.Grid(), False,
+                                files=paths)
 
 
 def test_calibrated_files_meet_the_claims_they_report(tmp_path):
@@ -147,7 +135,7 @@ def test_calibrated_files_meet_the_claims_they_report(tmp_path):
     assert float(alone['distance']) == pytest.approx(report['distance'], abs=1e-3)
     assert '## Each claim alone' in (out / 'report.md').read_text()
     assert report['changed'] == 1 and report['margins']['C4'] >= 0.05 - 1e-6
-    st = _FileStudy.make(report['files'])
+    st = _file_study(report['files'])
     found = metrics._claims(st, 'simplified')
     assert found['holds_C4'] is True and found['value_C4'] > 0
     # the margin calibrate reports, from the files' own sweeps on the calibration grid
@@ -159,3 +147,34 @@ def test_calibrated_files_meet_the_claims_they_report(tmp_path):
             series[(model, mode)] = sweep.mode_series(mode)
     name, fn, _unit, _buffer = MARGINS['C4'][0]
     assert fn(np.array(GRID), series) == pytest.approx(report['margins'][name], abs=1e-6)
+
+
+def test_the_shipped_calibrated_pair_meets_every_conclusion(tmp_path, monkeypatch):
+    """config/vehicles/calibrated/: the study's own checks find C1-C9 holding on that pair.
+
+    Loaded from another working directory, so the tyre files are found beside the vehicle
+    files (paths relative to them), as the pair's README promises.
+    """
+    from mp3_analysis.cli.calibration_page import CALIBRATED
+    from mp3_analysis.robustness import metrics
+
+    monkeypatch.chdir(tmp_path)
+    found = metrics.evaluate({name: {} for name in CALIBRATED}, files=CALIBRATED)
+    held = {cid: found[f'holds_{cid}'] for cid, _claim, _number in metrics.CLAIMS}
+    assert held == {f'C{k}': True for k in range(1, 10)}, held
+    assert 40.0 < found['value_C2'] < 50.0           # the weave's destabilising speed, m/s
+
+
+def test_the_study_page_tells_bound_claims_from_ones_a_quick_run_did_not_reach():
+    """A claim missed with free directions is 'not reached', only a bound one 'cannot'."""
+    from mp3_analysis.cli.calibration_page import quick_text
+
+    claims = [{'claim': 'C1', 'study': 'holds', 'feasible': 'yes'},
+              {'claim': 'C2', 'study': 'does not hold', 'feasible': 'no: the bounds bind'},
+              {'claim': 'C4', 'study': 'does not hold',
+               'feasible': 'not shown: the optimiser stopped (Iteration limit) with free '
+                           'directions'}]
+    text = quick_text({'claims': claims, 'changed': 3, 'variables': 8, 'distance': 0.5})
+    assert 'meets C1.' in text
+    assert 'the bounds bind): C2.' in text
+    assert 'not shown infeasible): C4.' in text

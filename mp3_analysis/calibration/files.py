@@ -115,10 +115,11 @@ def write_files(problem: Problem, u: ArrayLike, out_dir: str, reason: str,
         with open(path, 'w', encoding='utf-8') as fh:
             yaml.safe_dump(doc, fh, sort_keys=False, width=100)
         entry = raws[veh][wheel]['tyre']
+        beside = os.path.basename(path)      # beside the vehicle file: the pair moves together
         if isinstance(entry, dict):
-            entry['value'] = path
+            entry['value'] = beside
         else:
-            raws[veh][wheel]['tyre'] = path
+            raws[veh][wheel]['tyre'] = beside
     paths: dict[str, str] = {}
     for veh, raw in raws.items():
         raw = copy.deepcopy(raw)

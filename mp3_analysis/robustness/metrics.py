@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 from mp3_analysis.modes.sweep import EigenSweep, steady_states
 from mp3_analysis.study import claims as study_claims
 from mp3_analysis.study.sweeps import STRAIGHT_TOP, Study, turn_speed_limit
-from mp3_sim.model import Model
+from mp3_sim.model import Compiled, Model
 from mp3_sim.trim import TrimResult
 from mp3_sim.vehicle_params import load_vehicle
 
@@ -117,8 +117,9 @@ class _SampleStudy(Study):
     """The study with a sample's values under every model, on a chosen grid, no files."""
 
     def __init__(self, overrides: Mapping[str, Mapping[str, float]], variant: str, grid: Grid,
-                 compiled: bool) -> None:
+                 compiled: Compiled, files: Mapping[str, str] | None = None) -> None:
         self.out, self.quick = '', False       # no files: the checks never write
+        self.files = dict(files or {})         # vehicle name -> the file it is loaded from
         self.log: Callable[[str], None] = lambda msg: None
         self.figures: list[tuple[str, str]] = []
         self.results: dict[tuple[Any, ...], Any] = {}
@@ -135,7 +136,8 @@ class _SampleStudy(Study):
         # the sample's values first, so a '2x' of the same key scales the sampled value
         key = (name, variant, tuple(overrides or ()))
         if key not in self.models:
-            vehicle = load_vehicle(name).with_overrides(self.base.get(name, {}))
+            source = self.files.get(name, name)
+            vehicle = load_vehicle(source).with_overrides(self.base.get(name, {}))
             self.models[key] = Model(vehicle.with_overrides(list(overrides or ())), variant,
                                      compiled=self.compiled)
         return self.models[key]
@@ -212,7 +214,8 @@ class SweepFailure(RuntimeError):
 
 
 def evaluate(overrides: Mapping[str, Mapping[str, float]], variant: str = 'simplified',
-             grid: Grid | None = None, compiled: bool = False) -> dict[str, Any]:
+             grid: Grid | None = None, compiled: Compiled = False, *,
+             files: Mapping[str, str] | None = None) -> dict[str, Any]:
     """All metrics of one parameter set.
 
     Parameters
@@ -223,10 +226,15 @@ def evaluate(overrides: Mapping[str, Mapping[str, float]], variant: str = 'simpl
         'simplified' (the paper's) or 'full'.
     grid : Grid
         speed grids; default the study's.
-    compiled : bool
+    compiled : bool or 'auto'
         False: the CasADi virtual machine (as the study; the same bits on every machine).
         True: the compiled C libraries, loaded from the cache ``$MP3_STABILITY_CACHE`` (built
         once per model structure and CPU under a file lock): about 1.6x faster per sample.
+        'auto': compiled where a C compiler exists.
+    files : dict, optional
+        vehicle name -> vehicle file to load in place of the shipped one (e.g. a calibrated
+        pair written by ``calibrate``); the names still say which vehicle is which in the
+        claims (mp3 the three-wheeler, scooter_2w the two-wheeler).
 
     Returns
     -------
@@ -239,7 +247,7 @@ def evaluate(overrides: Mapping[str, Mapping[str, float]], variant: str = 'simpl
     SweepFailure
         a trim did not converge (eigenvalues there would be meaningless).
     """
-    st = _SampleStudy(overrides, variant, grid or Grid(), compiled)
+    st = _SampleStudy(overrides, variant, grid or Grid(), compiled, files)
     out: dict[str, Any] = {}
     for veh in overrides:
         for where, radius in CONDITIONS:

@@ -68,6 +68,7 @@ def load_vehicle(name_or_path: str | os.PathLike[str],
         if arch not in ARCHITECTURES:
             raise InputError(f"architecture = '{arch}' unknown, accepted: "
                              f"{' | '.join(ARCHITECTURES)}", where=path)
+    _anchor_tyre_paths(raw, data, os.path.dirname(path))
     arch = data['architecture']
     if not isinstance(data.get('name'), str):
         data['name'] = os.path.splitext(os.path.basename(path))[0]
@@ -79,3 +80,27 @@ def load_vehicle(name_or_path: str | os.PathLike[str],
         return vehicle.with_overrides(overrides)
     vehicle.tyres    # each tyre resolved once, here (file, kind, overrides, model)
     return vehicle
+
+
+def _anchor_tyre_paths(raw: dict, data: dict, folder: str) -> None:
+    """Make a relative tyre path name the file beside the vehicle file, if there is one.
+
+    So a vehicle file and its own tyre files (as ``calibrate`` writes them) move together. A
+    bare name (``mp3_rear_130_70_12``) and a path with no such file beside the vehicle file keep
+    their meaning (config/tyres, then the working directory).
+    """
+    for section in ('rear_wheel', 'front_wheel'):
+        entry = data.get(section, {}).get('tyre') if isinstance(data.get(section), dict) else None
+        if not isinstance(entry, str) or os.path.isabs(entry):
+            continue
+        if not (os.sep in entry or '/' in entry or entry.endswith(('.tir', '.yaml', '.yml'))):
+            continue
+        beside = os.path.join(folder, entry)
+        if not os.path.isfile(beside):
+            continue
+        data[section]['tyre'] = beside
+        held = raw.get(section, {}).get('tyre') if isinstance(raw.get(section), dict) else None
+        if isinstance(held, dict) and 'value' in held:
+            held['value'] = beside
+        elif held is not None:
+            raw[section]['tyre'] = beside
