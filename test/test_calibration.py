@@ -173,8 +173,10 @@ def test_the_study_page_tells_bound_claims_from_ones_a_quick_run_did_not_reach()
               {'claim': 'C2', 'study': 'does not hold', 'feasible': 'no: the bounds bind'},
               {'claim': 'C4', 'study': 'does not hold',
                'feasible': 'not shown: the optimiser stopped (Iteration limit) with free '
-                           'directions'}]
+                           'directions'},
+              {'claim': 'C9', 'study': 'does not hold', 'feasible': 'not constrained'}]
     text = quick_text({'claims': claims, 'changed': 3, 'variables': 8, 'distance': 0.5})
     assert 'meets C1.' in text
     assert 'the bounds bind): C2.' in text
     assert 'not shown infeasible): C4.' in text
+    assert 'Not constrained, and not holding: C9.' in text

@@ -57,15 +57,18 @@ def quick_text(result: dict[str, Any]) -> str:
     """Say what the quick calibration (its ``calibration.json``) met, could not, left open."""
     met = [c['claim'] for c in result['claims'] if c['study'] == 'holds']
     bound = [c['claim'] for c in result['claims']
-             if c['study'] != 'holds' and c['feasible'].startswith('no')]
-    open_ = [c['claim'] for c in result['claims']
-             if c['study'] != 'holds' and not c['feasible'].startswith('no')]
+             if c['study'] != 'holds' and c['feasible'].startswith('no:')]
+    free = [c['claim'] for c in result['claims']
+            if c['study'] != 'holds' and c['feasible'] == 'not constrained']
+    open_ = [c['claim'] for c in result['claims'] if c['study'] != 'holds'
+             and c['claim'] not in bound + free]
     return (f"Over {', '.join(f'`{p}`' for p in PARAMETERS)} (range-normalised, shared by the "
             f"pair), the nearest pair found ({result['changed']} of {result['variables']} "
             f"columns moved, distance {result['distance']:.2f}) meets {', '.join(met) or 'none'}"
             f". Cannot be met together within these ranges (the bounds bind): "
             f"{', '.join(bound) or 'none'}. Not reached in this quick run (the optimiser "
             f"stopped with free directions: not shown infeasible): {', '.join(open_) or 'none'}."
+            f" Not constrained, and not holding: {', '.join(free) or 'none'}."
             ' Full output: [calibration/report.html](calibration/report.html), calibrated '
             'vehicle files in `calibration/`.')
 
