@@ -264,8 +264,60 @@ def test_bridge_without_parameters_follows_the_simulator_and_its_restart(ros_con
         full = {b.name for b in sim.core.model.bodies()}
         assert {t['childFrameId'] for t in got['/tf'][0]['transforms']} == full
         # an explicit model wins over the simulator's
-        assert spin_until(executor, lambda: pinned.model is not None, max_spins=400)
+        assert spin_until(executor, lambda: pinned.model is not None, max_spins=2000)
         assert pinned.model.name.endswith('simplified') and pinned.explicit['model']
     finally:
         for n in (fox, pinned, sim):
             n.close()
+
+
+@pytest.mark.ros
+def test_follower_asks_again_when_an_answer_never_comes(ros_context, monkeypatch):
+    """A request lost with a restarting simulator (or its reply) is given up and asked again.
+
+    Before, the first request's future waited forever and the bridge never drew anything.
+    """
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+    from rclpy.task import Future
+
+    from mp3_analysis.ros import follow_simulator
+
+    class Client:                      # the parameter services, up; answers only when told
+        def __init__(self):
+            self.asked = []
+
+        def services_are_ready(self):
+            return True
+
+        def get_parameters(self, names):
+            self.asked.append((names, Future()))
+            return self.asked[-1][1]
+
+    now = [100.0]
+    monkeypatch.setattr(follow_simulator.time, 'monotonic', lambda: now[0])
+    node = Node('follower_test', context=ros_context)
+    got = []
+    follower = follow_simulator.SimulatorFollower(node, 'simulator',
+                                                  lambda *c: got.append(c))
+    follower.client = client = Client()
+    follower.poll()
+    follower.poll()                    # still pending: not asked twice
+    assert [n for n, _f in client.asked] == [['vehicle', 'model']]
+    now[0] += follow_simulator.ANSWER_TIMEOUT + 0.1
+    follower.poll()                    # no answer in time: asked again
+    assert len(client.asked) == 2
+
+    def answer(future, *values):
+        msg = type('Response', (), {})()
+        msg.values = [Parameter('p', value=v).to_parameter_msg().value for v in values]
+        future.set_result(msg)
+
+    answer(client.asked[0][1], 'mp3', 'full')          # the late answer is ignored
+    assert len(client.asked) == 2 and got == []
+    answer(client.asked[1][1], 'mp3', 'simplified')
+    assert client.asked[2][0] == ['overrides']
+    answer(client.asked[2][1], ['rider.mass=90'])
+    assert got == [('mp3', ['rider.mass=90'], 'simplified')]
+    follower.close()
+    node.destroy_node()

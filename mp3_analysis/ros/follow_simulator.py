@@ -8,10 +8,16 @@ as soon as its parameter services are up, and again whenever it is told the conf
 have changed: a new ``/robot_description`` (every simulator start publishes its URDF, latched)
 or a ``model_state`` whose names do not fit (:meth:`SimulatorFollower.request`). Each new
 configuration goes to ``on_config(vehicle, overrides, model)``.
+
+A request that has no answer after :data:`ANSWER_TIMEOUT` is given up and asked again: the
+simulator may have gone (a restart) with the request, or the answer may be lost (a service
+seen in the graph before its reply path has matched the client: the request is served, the
+reply never arrives, and the future would wait forever).
 """
 
 from __future__ import annotations
 
+import time
 from typing import Callable
 
 from rclpy.parameter import parameter_value_to_python
@@ -21,6 +27,9 @@ from rclpy.task import Future
 from std_msgs.msg import String
 
 from mp3_sim.ros.node_common import LATCHED_QOS
+
+#: s of wall time after which an unanswered parameter request is dropped and asked again
+ANSWER_TIMEOUT = 2.0
 
 
 class SimulatorFollower:
@@ -37,6 +46,7 @@ class SimulatorFollower:
         self.config: tuple[str, list[str], str] | None = None
         self._wanted = True
         self._pending: Future | None = None
+        self._sent_at = 0.0              # time.monotonic() of the pending request
         self._urdf: str | None = None
         node.create_subscription(String, '/robot_description', self._on_description,
                                  LATCHED_QOS)
@@ -48,9 +58,22 @@ class SimulatorFollower:
 
     def poll(self) -> None:
         """Ask the simulator when a fetch is wanted and its parameter services are up."""
+        if (self._pending is not None
+                and time.monotonic() - self._sent_at > ANSWER_TIMEOUT):
+            stale, self._pending = self._pending, None
+            stale.cancel()               # its callback sees that it is no longer the pending one
+            self._wanted = True
         if self._wanted and self._pending is None and self.client.services_are_ready():
-            self._pending = self.client.get_parameters(['vehicle', 'model'])
-            self._pending.add_done_callback(self._on_vehicle_and_model)
+            self._ask(['vehicle', 'model'], self._on_vehicle_and_model)
+
+    def _ask(self, names: list[str], then: Callable[[Future], None]) -> None:
+        self._pending = future = self.client.get_parameters(names)
+        self._sent_at = time.monotonic()
+
+        def answered(f: Future) -> None:
+            if f is self._pending:       # not a request given up since
+                then(f)
+        future.add_done_callback(answered)
 
     def _on_vehicle_and_model(self, future: Future) -> None:
         resp = future.result()
@@ -60,9 +83,11 @@ class SimulatorFollower:
             return
         # apart: an empty string array is declared without a value, and a request naming it
         # gets no values at all (rclpy's parameter service)
-        self._pending = self.client.get_parameters(['overrides'])
-        self._pending.add_done_callback(
-            lambda f, v=values: self._on_overrides(f, str(v[0]), str(v[1])))
+        vehicle, model = str(values[0]), str(values[1])
+
+        def then(f: Future) -> None:
+            self._on_overrides(f, vehicle, model)
+        self._ask(['overrides'], then)
 
     def _on_overrides(self, future: Future, vehicle: str, model: str) -> None:
         self._pending = None
