@@ -27,9 +27,8 @@ import casadi as ca
 import numpy as np
 
 from mp3_analysis.nonlinear.collocation import Collocation, blocks
-from mp3_analysis.nonlinear.forms import ReducedForms
 from mp3_analysis.nonlinear.hopf import first_lyapunov
-from mp3_analysis.nonlinear.vehicle import HopfPoint, VehicleDAE, symmetric
+from mp3_analysis.nonlinear.vehicle import HopfPoint, ReducedDAE, VehicleDAE, symmetric
 from mp3_sim.errors import InputError
 from mp3_sim.model import Model
 from mp3_sim.trim import TrimResult, straight
@@ -37,7 +36,7 @@ from mp3_sim.trim import TrimResult, straight
 PointwiseFn = Callable[[np.ndarray, np.ndarray, float], dict[str, np.ndarray]]
 
 
-class ThrottleDAE:
+class ThrottleDAE(ReducedDAE):
     """The Model at a constant drive force ``a`` (N), forward speed free (a state).
 
     The interface of :class:`.vehicle.VehicleDAE` (``phi``, ``consts``, ``forms``, ``split``,
@@ -48,9 +47,7 @@ class ThrottleDAE:
 
     def __init__(self, model: Model, steering_torque: float = 0.0):
         """Build ``phi`` from the model's symbolic f and g (exact CasADi derivatives)."""
-        self.model = model
-        self.steering_torque = float(steering_torque)
-        self.iu = model.index('u')
+        super().__init__(model, steering_torque)
         self.state_names = list(model.state_names)
         self.n, self.m = model.nx, model.nz
         d = model.definition
@@ -59,16 +56,6 @@ class ThrottleDAE:
         u = ca.vertcat(c[0], a, ca.SX.zeros(model.nu - 2))
         self.phi = ca.Function('throttle_dae', [x, z, a, p, c], [
             d.f(x, z, u, p, 1.0), d.g(x, z, u, p, 1.0) * c[1]])
-        self.consts = (np.asarray(model.p, float),
-                       np.array([self.steering_torque, 1.0 / max(model.total_weight(), 1.0)]))
-        self._forms: ReducedForms | None = None
-
-    @property
-    def forms(self) -> ReducedForms:
-        """The derivative forms of the reduced field (built on first use: a few seconds)."""
-        if self._forms is None:
-            self._forms = ReducedForms(self.phi, self.consts)
-        return self._forms
 
     def split(self, trim: TrimResult) -> tuple[np.ndarray, np.ndarray, float]:
         """(y, w, a) of a steady state: the model state, the loads and the drive force."""
@@ -106,12 +93,6 @@ class ThrottleDAE:
             return {'f': f.T, 'h': g.T, 'fy': fx, 'fw': fz, 'fa': fu[:, :, 1],
                     'hy': gx * scale, 'hw': gz * scale, 'ha': gu[:, :, 1] * scale}
         return evaluate
-
-    def index(self, name: str) -> int:
-        """Index of a model state in y."""
-        if name not in self.state_names:
-            raise InputError(f'no state {name!r} in the state of {self.model.name}')
-        return self.state_names.index(name)
 
     def speed(self, col: Collocation, v: np.ndarray) -> float:
         """Mean forward speed u (m/s) over the cycle ``v`` (Gauss quadrature in time)."""

@@ -48,7 +48,45 @@ MIRROR_PAIRS = (('chi11_dot', 'chi12_dot'), ('theta11', 'theta12'),
 TURN_SPEED_STEP = 1e-4
 
 
-class VehicleDAE:
+class ReducedDAE:
+    """What the held-speed and the constant-drive-force DAE share.
+
+    The model and the held steering torque, the constants ``consts`` = (p, c) of ``phi``
+    (c = steering torque N m, 1 / weight 1/N: inputs like the parameters p, so that a compiled
+    collocation function serves every parameter set of the structure), the derivative forms
+    of ``phi`` and the lookup of a state in y. A subclass builds ``phi`` and ``state_names``.
+    """
+
+    kind = ''
+    #: what y is called in an error message
+    state_label = 'state'
+    phi: ca.Function
+    state_names: list[str]
+
+    def __init__(self, model: Model, steering_torque: float = 0.0):
+        """Hold the model, the steering torque (N m) and the constants of ``phi``."""
+        self.model = model
+        self.steering_torque = float(steering_torque)
+        self.iu = model.index('u')
+        self.consts = (np.asarray(model.p, float),
+                       np.array([self.steering_torque, 1.0 / max(model.total_weight(), 1.0)]))
+        self._forms: ReducedForms | None = None
+
+    @property
+    def forms(self) -> ReducedForms:
+        """The derivative forms of the reduced field (built on first use: a few seconds)."""
+        if self._forms is None:
+            self._forms = ReducedForms(self.phi, self.consts)
+        return self._forms
+
+    def index(self, name: str) -> int:
+        """Index of a model state in y."""
+        if name not in self.state_names:
+            raise InputError(f'no state {name!r} in the {self.state_label} of {self.model.name}')
+        return self.state_names.index(name)
+
+
+class VehicleDAE(ReducedDAE):
     """The Model at a held speed u = a, with the drive force as an algebraic variable.
 
     ``steering_torque`` (N m) is held constant; straight running uses 0. The same system at
@@ -56,12 +94,11 @@ class VehicleDAE:
     """
 
     kind = 'cruise'
+    state_label = 'reduced state'        # the state without u
 
     def __init__(self, model: Model, steering_torque: float = 0.0):
         """Build ``phi`` from the model's symbolic f and g (exact CasADi derivatives)."""
-        self.model = model
-        self.steering_torque = float(steering_torque)
-        self.iu = model.index('u')
+        super().__init__(model, steering_torque)
         self.keep = [i for i in range(model.nx) if i != self.iu]
         self.state_names = [model.state_names[i] for i in self.keep]
         self.n, self.m = len(self.keep), model.nz + 1
@@ -70,20 +107,15 @@ class VehicleDAE:
         w = ca.SX.sym('w', self.m)
         a = ca.SX.sym('a')
         x = ca.vertcat(y[:self.iu], a, y[self.iu:])
-        # c = (steering torque N m, 1 / weight 1/N): inputs like the parameters p, so that a
-        # compiled collocation function serves every parameter set of the structure
-        p, c = ca.SX.sym('p', model.p.size), ca.SX.sym('c', 2)
+        p, c = ca.SX.sym('p', model.p.size), ca.SX.sym('c', 2)      # consts (ReducedDAE)
         u = ca.vertcat(c[0], w[-1], ca.SX.zeros(model.nu - 2))
         f = d.f(x, w[:-1], u, p, 1.0)
         g = d.g(x, w[:-1], u, p, 1.0) * c[1]        # contact equations in weights
         rest = ca.vertcat(*[f[i] for i in self.keep])
         h = ca.vertcat(g, f[self.iu])
         self.phi = ca.Function('vehicle_dae', [y, w, a, p, c], [rest, h])
-        self.consts = (np.asarray(model.p, float),
-                       np.array([self.steering_torque, 1.0 / max(model.total_weight(), 1.0)]))
         self._blocks = ca.Function('vehicle_blocks', [y, w, a, p, c], [
             ca.jacobian(rest, y), ca.jacobian(rest, w), ca.jacobian(h, y), ca.jacobian(h, w)])
-        self._forms: ReducedForms | None = None
 
     def reduced_jacobian(self, y: np.ndarray, w: np.ndarray, a: float,
                          steering_torque: float | None = None) -> np.ndarray:
@@ -92,13 +124,6 @@ class VehicleDAE:
         c = np.array([tau, self.consts[1][1]])
         fy, fw, hy, hw = (np.array(b) for b in self._blocks(y, w, a, self.consts[0], c))
         return fy - fw @ np.linalg.solve(hw, hy)
-
-    @property
-    def forms(self) -> ReducedForms:
-        """The derivative forms of the reduced field (built on first use: a few seconds)."""
-        if self._forms is None:
-            self._forms = ReducedForms(self.phi, self.consts)
-        return self._forms
 
     def split(self, trim: TrimResult) -> tuple[np.ndarray, np.ndarray, float]:
         """(y, w, a) of a steady state (:class:`mp3_sim.trim.TrimResult`)."""
@@ -159,12 +184,6 @@ class VehicleDAE:
                     'fy': fx[:, keep][:, :, keep], 'fw': fw, 'fa': fx[:, keep, iu],
                     'hy': hx[:, :, keep], 'hw': hw, 'ha': hx[:, :, iu]}
         return evaluate
-
-    def index(self, name: str) -> int:
-        """Index of a model state in y (the state without u)."""
-        if name not in self.state_names:
-            raise InputError(f'no state {name!r} in the reduced state of {self.model.name}')
-        return self.state_names.index(name)
 
 
 class HopfPoint(NamedTuple):
